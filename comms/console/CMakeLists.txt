@@ -1,0 +1,1 @@
+sfc_add_plugin(console SOURCES console.cpp)

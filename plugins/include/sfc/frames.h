@@ -1,0 +1,162 @@
+/*
+ * SFC Brick frames: the typed, immutable, reference-counted buffers that cross the plugin boundary.
+ *
+ * A frame is one allocation made by the host: this header, then a payload whose layout depends on
+ * `type`. Every payload starts with a fixed struct below, followed by its arrays in the order the
+ * comment names; each array starts on an 8-byte boundary (sfc_payload_align). Numbers are in the
+ * host's native byte order: frames never leave the process (comms plugins serialize them to IDL).
+ * Lengths are in metres, angles in radians, times in nanoseconds since the Unix epoch.
+ *
+ * The payload may be written only between frame_create() and emit(); afterwards the frame is
+ * shared read-only by every consumer.
+ */
+#ifndef SFC_FRAMES_H
+#define SFC_FRAMES_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum sfc_frame_type {
+  SFC_FRAME_ANY = 0, /* only as an input port's type: accepts every frame */
+  SFC_FRAME_RANGE_PROFILE = 1,
+  SFC_FRAME_RANGE_IMAGE = 2,
+  SFC_FRAME_POINT_CLOUD = 3,
+  SFC_FRAME_MESH = 4,
+  SFC_FRAME_LABELED_MESH = 5,
+  SFC_FRAME_SUPERQUADRIC_SET = 6,
+  SFC_FRAME_ENCODED_REPORT = 7,
+  SFC_FRAME_SIGNAL_1D = 8,
+  SFC_FRAME_HEALTH = 9,
+  SFC_FRAME_TYPE_COUNT = 10
+} sfc_frame_type;
+
+typedef struct sfc_pose {
+  double position[3];
+  double orientation[4]; /* unit quaternion w, x, y, z */
+} sfc_pose;
+
+typedef struct sfc_frame {
+  uint32_t struct_size;
+  uint32_t type;         /* sfc_frame_type */
+  uint64_t sequence;     /* per output port, from 1; gaps mean frames were dropped upstream */
+  int64_t timestamp_ns;  /* acquisition time */
+  uint64_t frame_id;     /* groups frames of one acquisition, e.g. the scan id of its profiles */
+  char brick_id[64];     /* NUL-terminated, stamped by the host */
+  char source[64];       /* "module.port" that emitted it, stamped by the host */
+  sfc_pose pose;         /* sensor pose at acquisition, in the brick's frame */
+  uint64_t payload_size; /* bytes */
+  void* payload;         /* 16-byte aligned; writable only before emit() */
+} sfc_frame;
+
+#define sfc_payload_align(n) (((n) + 7u) & ~(uint64_t)7u)
+
+/* SFC_FRAME_RANGE_PROFILE: one laser profile.  Follows: uint16_t range[columns]. */
+typedef struct sfc_range_profile {
+  uint32_t columns;
+  uint16_t bins;           /* range bins of the sensor, e.g. 256 */
+  uint16_t no_measurement; /* the range value meaning "nothing seen" */
+  uint32_t profile_index;  /* position in its scan */
+  uint32_t reserved;
+} sfc_range_profile;
+
+/* SFC_FRAME_RANGE_IMAGE: profiles stacked into an image, row r = profile r.
+ * Follows: uint16_t range[width * height]; then, if has_profile_poses, sfc_pose pose[height]. */
+typedef struct sfc_range_image {
+  uint32_t width;  /* columns */
+  uint32_t height; /* profiles */
+  uint16_t bins;
+  uint16_t no_measurement;
+  uint32_t has_profile_poses;
+} sfc_range_image;
+
+enum {
+  SFC_HAS_NORMALS = 1u << 0,
+  SFC_HAS_VERTEX_LABELS = 1u << 1,
+  SFC_HAS_FACE_LABELS = 1u << 2
+};
+
+/* SFC_FRAME_POINT_CLOUD.  Follows: float xyz[3 * count]; if SFC_HAS_NORMALS float normal[3 * count];
+ * if SFC_HAS_VERTEX_LABELS int32_t label[count]. */
+typedef struct sfc_point_cloud {
+  uint64_t count;
+  uint32_t flags;
+  uint32_t reserved;
+} sfc_point_cloud;
+
+/* SFC_FRAME_MESH and SFC_FRAME_LABELED_MESH (the latter has SFC_HAS_VERTEX_LABELS).
+ * Follows: float xyz[3 * vertex_count]; if SFC_HAS_NORMALS float normal[3 * vertex_count];
+ * uint32_t index[3 * triangle_count]; if SFC_HAS_VERTEX_LABELS int32_t vertex_label[vertex_count];
+ * if SFC_HAS_FACE_LABELS int32_t face_label[triangle_count]. Label -1 means "no part". */
+typedef struct sfc_mesh {
+  uint64_t vertex_count;
+  uint64_t triangle_count;
+  uint32_t flags;
+  uint32_t reserved;
+} sfc_mesh;
+
+/* One fitted part. params: a1 a2 a3, epsilon1 epsilon2, phi theta psi (Z-Y-Z Euler), tx ty tz,
+ * taper kx ky, bending curvature k and bending angle alpha. */
+typedef struct sfc_superquadric_part {
+  int32_t label;
+  uint32_t point_count;
+  double params[15];
+  double residual_mean;   /* radial distance of the part's points to the surface, metres */
+  double residual_median;
+  double residual_p95;
+  double inlier_fraction;
+  uint32_t iterations;
+  uint32_t reserved;
+} sfc_superquadric_part;
+
+/* SFC_FRAME_SUPERQUADRIC_SET.  Follows: sfc_superquadric_part part[count]. */
+typedef struct sfc_superquadric_set {
+  uint32_t count;
+  uint32_t reserved;
+} sfc_superquadric_set;
+
+/* SFC_FRAME_ENCODED_REPORT: bytes already in a wire format.  Follows: uint8_t data[size]. */
+typedef struct sfc_encoded_report {
+  char content_type[48]; /* e.g. "application/x-draco", "sfc/superquadric-report" */
+  uint64_t size;
+} sfc_encoded_report;
+
+/* SFC_FRAME_SIGNAL_1D: evenly spaced samples from the frame's timestamp on.
+ * Follows: double sample[count]. */
+typedef struct sfc_signal_1d {
+  double sample_rate_hz;
+  uint64_t count;
+  char unit[16]; /* e.g. "cps", "uSv/h", "V" */
+} sfc_signal_1d;
+
+/* One module's state in a SFC_FRAME_HEALTH frame. */
+typedef struct sfc_module_health {
+  char module[64];
+  char plugin[64];
+  char state[16]; /* "created", "running", "restarting", "failed", "stopped" */
+  uint64_t frames_in;
+  uint64_t frames_out;
+  uint64_t drops;    /* frames dropped by its drop-oldest input queues */
+  uint64_t errors;
+  uint64_t restarts;
+  uint32_t queue_depth;    /* frames waiting, all inputs */
+  uint32_t queue_capacity;
+  double latency_mean_us;  /* process() wall time since the previous health frame */
+  double latency_max_us;
+  char last_error[256];
+} sfc_module_health;
+
+/* SFC_FRAME_HEALTH.  Follows: sfc_module_health module[count]. */
+typedef struct sfc_health {
+  uint32_t count;
+  uint32_t reserved;
+  double uptime_s;
+} sfc_health;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SFC_FRAMES_H */

@@ -1,0 +1,1 @@
+sfc_add_plugin(ticker SOURCES ticker.cpp)

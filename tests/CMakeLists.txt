@@ -1,0 +1,1 @@
+sfc_add_present_subdirectories(core plugins fusion sensors comms tools bench)
