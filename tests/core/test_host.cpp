@@ -141,6 +141,25 @@ TEST(RuntimeHost, ABrokenReloadLeavesTheRunningBrickAlone) {
   EXPECT_EQ(host.log().find("reload complete"), std::string::npos);
 }
 
+TEST(RuntimeHost, AReloadWhoseModuleFailsToStartRollsBack) {
+  sfc::test::ScratchDir dir;
+  auto manifest = dir.manifest("brick.yaml", pipeline(dir, "first.json"));
+  HostProcess host({"run", manifest.string()}, dir / "host.log");
+  ASSERT_TRUE(host.wait_for_log("brick running")) << host.log();
+  std::string failing = pipeline(dir, "second.json");
+  failing.replace(failing.find("{interval_us: 200}"), 18, "{fail_start: true}");
+  dir.manifest("brick.yaml", failing);
+  host.signal(SIGHUP);
+  ASSERT_TRUE(host.wait_for_log("rolled back to the previous manifest")) << host.log();
+  EXPECT_NE(host.log().find("module 'src' failed to start: source configured to fail on start"), std::string::npos);
+  std::this_thread::sleep_for(200ms);
+  host.signal(SIGTERM);
+  ASSERT_EQ(host.wait(), 0) << host.log();
+  auto first = sfc::test::read_report(dir / "first.json");
+  ASSERT_TRUE(first.is_object()) << host.log();
+  EXPECT_GT(first["frames"], 0) << "the previous manifest runs again after the rollback";
+}
+
 TEST(RuntimeHost, ValidateReturnsThreeWithTheErrorsAndZeroWhenValid) {
   sfc::test::ScratchDir dir;
   auto good = dir.manifest("good.yaml", pipeline(dir, "x.json"));

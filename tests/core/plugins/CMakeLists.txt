@@ -1,6 +1,5 @@
 # Plugins for the runtime tests, built into their own directory (not the brick's plugin dir).
-set(SFC_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/tests/plugins)
-set(SFC_TEST_PLUGIN_DIR ${SFC_PLUGIN_OUTPUT_DIR} PARENT_SCOPE)
+set(SFC_PLUGIN_OUTPUT_DIR ${SFC_TEST_PLUGIN_DIR})
 foreach(p source relay sink mesh-sink bad-abi-major bad-abi-minor no-descriptor unresolved)
   set(extra "")
   if(p STREQUAL "unresolved")
@@ -13,4 +12,4 @@ foreach(p source relay sink mesh-sink bad-abi-major bad-abi-minor no-descriptor 
   target_compile_definitions(${target} PRIVATE SFC_TEST_PLUGIN_${def})
   list(APPEND SFC_TEST_PLUGIN_TARGETS ${target})
 endforeach()
-set(SFC_TEST_PLUGIN_TARGETS ${SFC_TEST_PLUGIN_TARGETS} PARENT_SCOPE)
+add_custom_target(sfc_test_plugins DEPENDS ${SFC_TEST_PLUGIN_TARGETS})
