@@ -56,6 +56,22 @@ bool types_compatible(uint32_t produced, uint32_t accepted) {
   return accepted == SFC_FRAME_ANY || produced == SFC_FRAME_ANY || produced == accepted;
 }
 
+// A config string whose schema says "format": "path" is taken relative to the manifest's
+// directory, so a brick's files travel with its manifest.
+void resolve_paths(nlohmann::json& config, const nlohmann::json& schema, const std::filesystem::path& base) {
+  if (!config.is_object() || !schema.contains("properties")) return;
+  for (const auto& [key, sub] : schema["properties"].items()) {
+    if (!config.contains(key)) continue;
+    auto& value = config[key];
+    if (sub.value("format", "") == "path" && value.is_string() && !value.get<std::string>().empty()) {
+      std::filesystem::path p = value.get<std::string>();
+      if (p.is_relative()) value = (base / p).lexically_normal().string();
+    } else if (value.is_object()) {
+      resolve_paths(value, sub, base);
+    }
+  }
+}
+
 // Producers before consumers; the manifest reader has already refused cycles.
 std::vector<size_t> topological_order(const manifest::Manifest& m) {
   std::map<std::string, size_t> index;
@@ -118,7 +134,9 @@ std::unique_ptr<Brick> Brick::build(const manifest::Manifest& manifest, bool cre
     }
     std::string config_json;
     try {
-      config_json = manifest::validate_config(spec.config, lib->config_schema(), spec.config_where, spec.name).dump();
+      auto config = manifest::validate_config(spec.config, lib->config_schema(), spec.config_where, spec.name);
+      resolve_paths(config, lib->config_schema(), m.base_dir);
+      config_json = config.dump();
     } catch (const manifest::ManifestError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
       continue;
@@ -140,7 +158,7 @@ std::unique_ptr<Brick> Brick::build(const manifest::Manifest& manifest, bool cre
         continue;
       }
       uint32_t accepted = d.inputs[input].frame_type;
-      size_t queue = runner->inbox().add_input(in.policy, in.capacity);
+      size_t queue = runner->add_input(static_cast<uint32_t>(input), in.policy, in.capacity);
       if (in.from.module == "brick") {
         if (!types_compatible(SFC_FRAME_HEALTH, accepted)) {
           problem(in.from.where, "module '" + spec.name + "' input '" + in.port + "' accepts " +

@@ -65,6 +65,11 @@ ModuleRunner::~ModuleRunner() {
   join();
 }
 
+size_t ModuleRunner::add_input(uint32_t port, manifest::QueuePolicy policy, size_t capacity) {
+  port_of_queue_.push_back(port);
+  return inbox_.add_input(policy, capacity);
+}
+
 void ModuleRunner::connect(uint32_t output, Inbox& consumer, size_t input, uint32_t accepted_type) {
   outputs_.at(output)->consumers.push_back({&consumer, input, accepted_type});
   consumer.add_producer();
@@ -287,7 +292,7 @@ void ModuleRunner::run() {
       if (state_ == ModuleState::failed) {
         ++discarded_;
       } else {
-        call(static_cast<uint32_t>(input), f);
+        call(port_of_queue_[input], f);
       }
       frames::release(f);
     }

@@ -154,6 +154,28 @@ TEST(RuntimePipeline, HealthFramesReachAModuleThatAsksForThem) {
   EXPECT_GT(report["health"][0]["in"], -1);
 }
 
+TEST(RuntimePipeline, InputsReachTheirPortWhateverTheManifestOrder) {
+  sfc::test::ScratchDir dir;
+  // health is the sink's port 1 but the manifest's first input: frames must still arrive by port.
+  auto brick = Brick::build(sfc::manifest::parse_manifest_file(dir.manifest(
+      "brick.yaml", "health_period: 0.02\nmodules:\n"
+                    "  - name: src\n    kind: sensor\n    plugin: test-source\n    config: {count: 200, interval_us: 1000}\n"
+                    "  - name: sink\n    kind: comms\n    plugin: test-sink\n    inputs:\n"
+                    "      health: {from: brick.health, policy: drop-oldest, capacity: 4}\n      in: src.out\n"
+                    "    config: {report: " + (dir / "sink.json").string() + "}\n")));
+  ASSERT_FALSE(brick->start());
+  while (!brick->modules()[0]->finished()) {
+    brick->supervise();
+    std::this_thread::sleep_for(5ms);
+  }
+  brick->request_stop();
+  ASSERT_TRUE(brick->wait(10s));
+  brick.reset();
+  auto report = sfc::test::read_report(dir / "sink.json");
+  EXPECT_EQ(report["frames"], 200);
+  EXPECT_GE(report["health_frames"], 1);
+}
+
 TEST(RuntimePipeline, AStartFailureStopsWhatStartedAndNamesTheModule) {
   sfc::test::ScratchDir dir;
   auto brick = Brick::build(sfc::manifest::parse_manifest_file(dir.manifest(

@@ -17,11 +17,13 @@ const std::vector<std::string> supported_keywords = {
     "type",    "properties", "required",  "additionalProperties", "default",          "enum",
     "minimum", "maximum",    "exclusiveMinimum", "exclusiveMaximum", "minLength",     "maxLength",
     "pattern", "items",      "minItems",  "maxItems",             "description"};
-// Annotations carry no constraint, so accepting them hides nothing.
+// Annotations carry no constraint, so accepting them hides nothing. "format" is one too (as in
+// JSON Schema 2019-09); the host reads "format": "path" to resolve a relative path against the
+// manifest's directory.
 const std::set<std::string> annotations = {"title", "$schema", "$id", "$comment", "examples",
-                                           "readOnly", "writeOnly", "deprecated"};
+                                           "readOnly", "writeOnly", "deprecated", "format"};
 const std::set<std::string> unsupported_keywords = {
-    "allOf", "anyOf", "oneOf", "not", "if", "then", "else", "const", "format", "multipleOf",
+    "allOf", "anyOf", "oneOf", "not", "if", "then", "else", "const", "multipleOf",
     "patternProperties", "propertyNames", "dependencies", "dependentRequired", "dependentSchemas", "$ref",
     "$defs", "definitions", "contains", "minContains", "maxContains", "uniqueItems", "minProperties",
     "maxProperties", "prefixItems", "additionalItems", "unevaluatedProperties", "unevaluatedItems",

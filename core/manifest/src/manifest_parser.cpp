@@ -7,6 +7,8 @@
 #include <regex>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "dependency_cycles.hpp"
 #include "sfc/manifest/manifest.hpp"
 #include "sfc/manifest/suggest.hpp"
@@ -82,26 +84,23 @@ class ManifestReader {
   Manifest read(std::string_view text) {
     Manifest manifest;
     manifest.file = file_;
-    std::vector<YAML::Node> documents;
+    manifest.base_dir = base_dir_;
+    YAML::Node document;
     try {
-      documents = YAML::LoadAll(std::string(text));
+      check_single_document(text);
+      if (!diagnostics_.empty()) throw ManifestError(std::move(diagnostics_));
+      document = YAML::Load(std::string(text));
     } catch (const YAML::Exception& e) {
       error({file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
       throw ManifestError(std::move(diagnostics_));
     }
-    if (documents.size() > 1) {
-      error(where(documents[1], {file_, 1, 1}),
-            "the file holds " + std::to_string(documents.size()) +
-                " YAML documents; a manifest is a single document (remove the '---' separators)");
-    }
-    if (documents.empty() || documents[0].IsNull()) {
+    if (document.IsNull()) {
       error({file_, 1, 1}, "the manifest is empty; expected a map with keys " + join(top_keys) +
                                " (brick and modules are required)");
-    } else if (!documents[0].IsMap()) {
-      error(where(documents[0]), "a manifest must be a map with keys " + join(top_keys) + "; found " +
-                                     describe(documents[0]));
+    } else if (!document.IsMap()) {
+      error(where(document), "a manifest must be a map with keys " + join(top_keys) + "; found " + describe(document));
     } else {
-      read_top(documents[0], manifest);
+      read_top(document, manifest);
     }
     if (!diagnostics_.empty()) {
       detail::sort_by_place(diagnostics_);
@@ -111,6 +110,42 @@ class ManifestReader {
   }
 
  private:
+  // A manifest is one YAML document; YAML::Load would silently drop the others. Walks the document
+  // events instead of YAML::LoadAll because yaml-cpp 0.7 does not consume a stray ',' at the start
+  // of a document: LoadAll then returns empty documents forever until memory runs out.
+  void check_single_document(std::string_view text) {
+    struct DocumentStarts : YAML::EventHandler {
+      std::vector<YAML::Mark> starts;
+      void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+      void OnDocumentEnd() override {}
+      void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+      void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnSequenceEnd() override {}
+      void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnMapEnd() override {}
+    } handler;
+    std::istringstream in{std::string(text)};
+    YAML::Parser parser(in);
+    while (parser.HandleNextDocument(handler)) {
+      const auto& starts = handler.starts;
+      if (starts.size() >= 2 && starts[starts.size() - 1].pos == starts[starts.size() - 2].pos) {
+        const YAML::Mark& stuck = starts.back();
+        const std::size_t pos = static_cast<std::size_t>(stuck.pos);
+        const std::string found = pos < text.size() ? quote(std::string(1, text[pos])) : "the end of the file";
+        error({file_, stuck.line + 1, stuck.column + 1}, "YAML syntax error: unexpected " + found);
+        return;
+      }
+      if (starts.size() >= 2) {
+        const YAML::Mark& second = starts[1];
+        error({file_, second.line + 1, second.column + 1},
+              "a manifest is a single YAML document, but a second one starts here (remove the '---' separator)");
+        return;
+      }
+    }
+  }
+
   void error(Location where, std::string message) { diagnostics_.push_back({std::move(where), std::move(message)}); }
   Location where(const YAML::Node& node, const Location& fallback = {}) const {
     return detail::location_of(node, file_, fallback);

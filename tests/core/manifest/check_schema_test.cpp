@@ -27,7 +27,8 @@ TEST(ManifestCheckSchema, WellFormedSchemasPass) {
       "rate": {"type": "number", "exclusiveMinimum": 0, "maximum": 1e6, "default": 100},
       "mode": {"type": "string", "enum": ["a", "b"], "default": "a", "pattern": "^[ab]$", "minLength": 1},
       "list": {"type": "array", "items": {"type": "integer"}, "minItems": 0, "maxItems": 3, "default": [1, 2]},
-      "any": {"type": ["string", "null"], "examples": ["x"]}
+      "any": {"type": ["string", "null"], "examples": ["x"]},
+      "file": {"type": "string", "format": "path"}
     }})").empty());
 }
 

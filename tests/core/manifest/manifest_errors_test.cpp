@@ -181,7 +181,8 @@ TEST(ManifestErrors, EmptyAndNonMapManifests) {
   EXPECT_TRUE(has_diagnostic(manifest_errors("brick: a\nmodules:\n  - ticker\n"), 3, 5,
                              {"module #1 must be a map with keys name, kind, plugin", "found 'ticker'"}));
   const auto two = manifest_errors("brick: a\nmodules: [{name: a, kind: sensor, plugin: p}]\n---\nbrick: b\n");
-  EXPECT_TRUE(has_diagnostic(two, 4, 1, {"the file holds 2 YAML documents; a manifest is a single document"}));
+  EXPECT_TRUE(has_diagnostic(two, 3, 1, {"a manifest is a single YAML document, but a second one starts here"}));
+  EXPECT_EQ(two.size(), 1u) << testing::dump(two);
 }
 
 TEST(ManifestErrors, YamlSyntaxErrorKeepsTheParsersPlace) {
@@ -190,6 +191,11 @@ TEST(ManifestErrors, YamlSyntaxErrorKeepsTheParsersPlace) {
   EXPECT_EQ(d[0].where.file, "demo.yaml");
   EXPECT_GT(d[0].where.line, 0);
   EXPECT_NE(d[0].message.find("YAML syntax error: "), std::string::npos);
+
+  // yaml-cpp 0.7 would return empty documents forever after a stray ',' at the start.
+  const auto comma = manifest_errors(",brick: demo\n");
+  ASSERT_EQ(comma.size(), 1u) << testing::dump(comma);
+  EXPECT_EQ(comma[0].to_string(), "demo.yaml:1:1: YAML syntax error: unexpected ','");
 
   // yaml-cpp reports "illegal map value" at 0-based (0, 8), the second ':'; shown 1-based.
   const auto value = manifest_errors("brick: a: b\n");

@@ -38,6 +38,7 @@ modules:
 TEST(ManifestParse, FullManifestIntoEveryField) {
   const Manifest m = parse_manifest_text(full_manifest, "demo.yaml", "/bricks/demo");
   EXPECT_EQ(m.file, "demo.yaml");
+  EXPECT_EQ(m.base_dir, "/bricks/demo");
   EXPECT_EQ(m.brick_id, "demo-01");
   ASSERT_EQ(m.plugin_paths.size(), 3u);
   EXPECT_EQ(m.plugin_paths[0], "/bricks/demo/plugins");
@@ -151,6 +152,7 @@ TEST(ManifestParse, FileResolvesPathsAgainstItsDirectory) {
   }
   const Manifest m = parse_manifest_file(file);
   EXPECT_EQ(m.file, file);
+  EXPECT_EQ(m.base_dir, dir / "conf");
   EXPECT_EQ(m.brick_id, "on-disk");
   ASSERT_EQ(m.plugin_paths.size(), 1u);
   EXPECT_EQ(m.plugin_paths[0], dir / "plugins");

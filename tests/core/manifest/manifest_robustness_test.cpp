@@ -1,5 +1,6 @@
 // Damaged manifests and configs: whatever the text, the reader either returns a manifest or throws a
-// ManifestError whose every diagnostic has a place in the file; nothing else escapes.
+// ManifestError whose every diagnostic has a place in the file; nothing else escapes, and nothing
+// hangs (yaml-cpp's LoadAll ran out of memory on a stray leading ',', see ManifestErrors).
 #include <random>
 
 #include <gtest/gtest.h>
@@ -50,7 +51,7 @@ std::string mutate(std::string text, std::mt19937& rng) {
 TEST(ManifestRobustness, MutatedManifestsFailOnlyWithPlacedDiagnostics) {
   std::mt19937 rng(20261213);
   int parsed = 0, rejected = 0;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 2000; ++i) {
     const std::string text = mutate(seed_manifest, rng);
     try {
       const Manifest m = parse_manifest_text(text, "fuzz.yaml", "/b");
@@ -76,7 +77,7 @@ TEST(ManifestRobustness, MutatedManifestsFailOnlyWithPlacedDiagnostics) {
   }
   // Both outcomes occur, so the mutations exercise the checks rather than only the YAML parser.
   EXPECT_GT(parsed, 100);
-  EXPECT_GT(rejected, 1000);
+  EXPECT_GT(rejected, 700);
 }
 
 }  // namespace

@@ -60,7 +60,9 @@ class ModuleRunner {
   const sfc_plugin_descriptor& descriptor() const { return library_->descriptor(); }
   Inbox& inbox() { return inbox_; }
 
-  // Wiring, before launch: frames emitted on `output` go to `consumer`'s inbox input `input`.
+  // Wiring, before launch: a queue for input port `port`; returns the queue's index in the inbox.
+  size_t add_input(uint32_t port, manifest::QueuePolicy policy, size_t capacity);
+  // Frames emitted on `output` go to `consumer`'s inbox queue `input`.
   void connect(uint32_t output, Inbox& consumer, size_t input, uint32_t accepted_type);
 
   // Creates the plugin instance; on failure returns the plugin's message.
@@ -121,6 +123,7 @@ class ModuleRunner {
   Inbox inbox_;
   std::vector<std::unique_ptr<Output>> outputs_;
   bool ticks_;  // no inputs: driven by SFC_TICK
+  std::vector<uint32_t> port_of_queue_;  // inbox queue index -> the plugin's input port index
 
   std::thread thread_;
   std::atomic<bool> stop_requested_{false}, aborted_{false}, finished_{false};

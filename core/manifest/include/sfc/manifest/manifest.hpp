@@ -80,6 +80,7 @@ struct Supervision {
 
 struct Manifest {
   std::filesystem::path file;
+  std::filesystem::path base_dir;  // what relative paths resolve against: the file's directory
   std::string brick_id;
   std::vector<std::filesystem::path> plugin_paths;  // resolved relative to the manifest's directory
   double health_period_s = 1.0;                     // 0 = off

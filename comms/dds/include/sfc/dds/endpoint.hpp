@@ -1,0 +1,173 @@
+// Typed DDS topics, writers and readers for the report types of sfc_idl.
+//
+// A Writer publishes one topic into a set of partitions (a partition is a collection point:
+// "operator", "archive", "nuclear-experts"); each Writer has its own publisher because partitions
+// are a publisher QoS. A Reader subscribes to a set of partitions, which may use DDS wildcards
+// ("*" = every partition). Values are validated before they are written and after they are
+// received, so a malformed sample from a foreign publisher arrives as a TakenSample with an error
+// message instead of as a value.
+//
+//   sfc::dds::Participant participant({.domain_id = 7, .config_file = "configs/dds/loopback.xml"});
+//   sfc::dds::Topic<sfc::idl::SuperquadricReport> topic(participant);
+//   sfc::dds::Writer<sfc::idl::SuperquadricReport> writer(participant, topic, {"operator"});
+//   writer.write(report);
+//   sfc::dds::Reader<sfc::idl::SuperquadricReport> reader(participant, topic, {"*"});
+//   if (reader.wait(std::chrono::seconds(1)))
+//     for (auto& s : reader.take()) if (s.value) print(*s.value); else log(s.error);
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <dds/dds.h>
+
+#include "sfc/dds/dds_error.hpp"
+#include "sfc/dds/participant.hpp"
+#include "sfc/dds/qos.hpp"
+#include "sfc/idl/c_conversion.hpp"
+#include "sfc/idl/validation.hpp"
+
+namespace sfc::dds {
+
+namespace detail {
+dds_entity_t create_topic(dds_entity_t participant, const dds_topic_descriptor_t* descriptor, const char* name);
+// Creates a publisher (subscriber) with `partitions` and a writer (reader) on it; returns the endpoint.
+dds_entity_t create_writer(dds_entity_t participant, dds_entity_t topic, const char* topic_name,
+                           const std::vector<std::string>& partitions, const QosOptions& qos);
+dds_entity_t create_reader(dds_entity_t participant, dds_entity_t topic, const char* topic_name,
+                           const std::vector<std::string>& partitions, const QosOptions& qos);
+std::uint32_t matched_subscriptions(dds_entity_t writer);
+std::uint32_t matched_publications(dds_entity_t reader);
+bool wait_until(const std::chrono::milliseconds timeout, std::uint32_t (*count)(dds_entity_t), dds_entity_t entity,
+                std::uint32_t wanted);
+bool wait_for_acks(dds_entity_t writer, std::chrono::milliseconds timeout, const std::string& subject);
+void write(dds_entity_t writer, const void* sample, const std::string& subject);
+bool wait_for_data(dds_entity_t waitset, std::chrono::milliseconds timeout, const std::string& subject);
+dds_entity_t create_data_waitset(dds_entity_t participant, dds_entity_t reader, const std::string& subject);
+std::string describe(const char* topic_name, const std::vector<std::string>& partitions);
+}  // namespace detail
+
+template <class T>
+class Topic {
+ public:
+  using Traits = idl::TopicTraits<T>;
+  explicit Topic(const Participant& participant)
+      : handle_(detail::create_topic(participant.handle(), Traits::descriptor(), Traits::topic_name)) {}
+  Topic(const Topic&) = delete;
+  Topic& operator=(const Topic&) = delete;
+  ~Topic() { dds_delete(handle_); }
+  dds_entity_t handle() const { return handle_; }
+  static const char* name() { return Traits::topic_name; }
+
+ private:
+  dds_entity_t handle_;
+};
+
+template <class T>
+class Writer {
+ public:
+  using Traits = idl::TopicTraits<T>;
+  Writer(const Participant& participant, const Topic<T>& topic, std::vector<std::string> partitions,
+         const QosOptions& qos = {})
+      : subject_(detail::describe(Traits::topic_name, partitions)),
+        handle_(detail::create_writer(participant.handle(), topic.handle(), Traits::topic_name, partitions, qos)) {}
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+  ~Writer() { dds_delete(dds_get_parent(handle_)); }
+
+  // Validates and writes; throws idl::MalformedSample or DdsError (e.g. a reliable write that
+  // timed out on a full history).
+  void write(const T& value) {
+    idl::validate(value);
+    const idl::WireSample<T> wire(value);
+    detail::write(handle_, wire.get(), subject_);
+  }
+  // Writes a wire struct as is, without validation: for tests and for forwarding foreign samples.
+  void write_wire(const typename Traits::wire_type& wire) { detail::write(handle_, &wire, subject_); }
+
+  std::uint32_t matched_readers() const { return detail::matched_subscriptions(handle_); }
+  bool wait_for_readers(std::uint32_t count, std::chrono::milliseconds timeout) const {
+    return detail::wait_until(timeout, &detail::matched_subscriptions, handle_, count);
+  }
+  // True when every matched reliable reader has acknowledged everything written so far.
+  bool wait_for_acks(std::chrono::milliseconds timeout) const {
+    return detail::wait_for_acks(handle_, timeout, subject_);
+  }
+  dds_entity_t handle() const { return handle_; }
+  const std::string& description() const { return subject_; }
+
+ private:
+  std::string subject_;
+  dds_entity_t handle_;
+};
+
+// One taken sample: a value, or the reason it was rejected.
+template <class T>
+struct TakenSample {
+  std::optional<T> value;
+  std::string error;                  // set when value is empty
+  std::int64_t source_time_ns = 0;    // the writer's timestamp
+  std::int64_t receive_time_ns = 0;   // this process's clock when take() returned it
+};
+
+template <class T>
+class Reader {
+ public:
+  using Traits = idl::TopicTraits<T>;
+  Reader(const Participant& participant, const Topic<T>& topic, std::vector<std::string> partitions = {"*"},
+         const QosOptions& qos = {})
+      : subject_(detail::describe(Traits::topic_name, partitions)),
+        handle_(detail::create_reader(participant.handle(), topic.handle(), Traits::topic_name, partitions, qos)),
+        waitset_(detail::create_data_waitset(participant.handle(), handle_, subject_)) {}
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+  ~Reader() {
+    dds_delete(waitset_);
+    dds_delete(dds_get_parent(handle_));
+  }
+
+  // True when data is available within `timeout`.
+  bool wait(std::chrono::milliseconds timeout) { return detail::wait_for_data(waitset_, timeout, subject_); }
+
+  std::vector<TakenSample<T>> take(std::size_t max_samples = 64) {
+    std::vector<void*> buffers(max_samples, nullptr);
+    std::vector<dds_sample_info_t> infos(max_samples);
+    const dds_return_t n = check(dds_take(handle_, buffers.data(), infos.data(), max_samples,
+                                          static_cast<uint32_t>(max_samples)),
+                                 "dds_take", subject_);
+    const std::int64_t now = dds_time();
+    std::vector<TakenSample<T>> out;
+    out.reserve(static_cast<std::size_t>(n));
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;   // disposal / unregistration notices carry no report
+      TakenSample<T> sample;
+      sample.source_time_ns = infos[i].source_timestamp;
+      sample.receive_time_ns = now;
+      try {
+        sample.value = idl::from_wire(*static_cast<const typename Traits::wire_type*>(buffers[i]));
+      } catch (const idl::MalformedSample& e) {
+        sample.error = e.what();
+      }
+      out.push_back(std::move(sample));
+    }
+    if (n > 0) dds_return_loan(handle_, buffers.data(), n);
+    return out;
+  }
+
+  std::uint32_t matched_writers() const { return detail::matched_publications(handle_); }
+  bool wait_for_writers(std::uint32_t count, std::chrono::milliseconds timeout) const {
+    return detail::wait_until(timeout, &detail::matched_publications, handle_, count);
+  }
+  dds_entity_t handle() const { return handle_; }
+  const std::string& description() const { return subject_; }
+
+ private:
+  std::string subject_;
+  dds_entity_t handle_;
+  dds_entity_t waitset_;
+};
+
+}  // namespace sfc::dds

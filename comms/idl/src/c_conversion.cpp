@@ -1,0 +1,257 @@
+#include "sfc/idl/c_conversion.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "sfc/idl/validation.hpp"
+
+namespace sfc::idl {
+namespace {
+
+// The C API takes char* / uint8_t* but only reads a sample on write, so borrowing is safe.
+char* borrow(const std::string& s) { return const_cast<char*>(s.c_str()); }
+
+dds_sequence_octet borrow(const std::vector<std::uint8_t>& bytes) {
+  dds_sequence_octet seq{};
+  seq._length = seq._maximum = static_cast<std::uint32_t>(bytes.size());
+  seq._buffer = const_cast<std::uint8_t*>(bytes.data());
+  seq._release = false;
+  return seq;
+}
+
+std::string copy(const char* s) { return s != nullptr ? std::string(s) : std::string(); }
+
+std::vector<std::uint8_t> copy(const dds_sequence_octet& seq) {
+  if (seq._length == 0 || seq._buffer == nullptr) return {};
+  return {seq._buffer, seq._buffer + seq._length};
+}
+
+sfc_report_Pose to_wire(const Pose& p) {
+  sfc_report_Pose w{};
+  std::copy(p.position.begin(), p.position.end(), w.position);
+  std::copy(p.orientation.begin(), p.orientation.end(), w.orientation);
+  return w;
+}
+
+Pose from_wire_pose(const sfc_report_Pose& w) {
+  Pose p;
+  std::copy(w.position, w.position + 3, p.position.begin());
+  std::copy(w.orientation, w.orientation + 4, p.orientation.begin());
+  return p;
+}
+
+template <class Enum>
+Enum checked_enum(std::int64_t raw, std::int64_t max, const char* type_name, const char* field,
+                  const std::string& where) {
+  if (raw < 0 || raw > max) {
+    std::ostringstream msg;
+    msg << type_name << " " << where << ": " << field << " = " << raw
+        << ". Violated constraint: 0 <= " << field << " <= " << max;
+    throw MalformedSample(msg.str());
+  }
+  return static_cast<Enum>(raw);
+}
+
+std::string describe(const char* brick_id, std::uint64_t seq) {
+  return "'" + copy(brick_id) + "' #" + std::to_string(seq);
+}
+
+}  // namespace
+
+WireSample<SuperquadricReport>::WireSample(const SuperquadricReport& v) {
+  parts_.resize(v.parts.size());
+  for (std::size_t i = 0; i < v.parts.size(); ++i) {
+    const auto& p = v.parts[i];
+    auto& w = parts_[i];
+    w.label = p.label;
+    std::copy(p.codes.begin(), p.codes.end(), w.codes);
+    w.residual = {p.residual.mean_m, p.residual.median_m, p.residual.p95_m, p.residual.inlier_fraction};
+    w.point_count = p.point_count;
+  }
+  wire_.brick_id = borrow(v.brick_id);
+  wire_.sequence_number = v.sequence_number;
+  wire_.scan_id = v.scan_id;
+  wire_.time_ns = v.time_ns;
+  wire_.pass.vehicle_id = borrow(v.pass.vehicle_id);
+  wire_.pass.pass_id = borrow(v.pass.pass_id);
+  wire_.pass.pass_index = v.pass.pass_index;
+  wire_.pass.speed_m_per_s = v.pass.speed_m_per_s;
+  wire_.sensor_pose = to_wire(v.sensor_pose);
+  std::copy(v.quantization.origin.begin(), v.quantization.origin.end(), wire_.quantization.origin);
+  std::copy(v.quantization.step.begin(), v.quantization.step.end(), wire_.quantization.step);
+  wire_.part_count = static_cast<std::uint32_t>(parts_.size());
+  wire_.parts._length = wire_.parts._maximum = static_cast<std::uint32_t>(parts_.size());
+  wire_.parts._buffer = parts_.data();
+  wire_.parts._release = false;
+  wire_.unexplained_point_count = v.unexplained_point_count;
+  wire_.unexplained_points_draco = borrow(v.unexplained_points_draco);
+}
+
+WireSample<Alarm>::WireSample(const Alarm& v) {
+  wire_.brick_id = borrow(v.brick_id);
+  wire_.sequence_number = v.sequence_number;
+  wire_.time_ns = v.time_ns;
+  wire_.kind = borrow(v.kind);
+  wire_.level = static_cast<sfc_report_AlarmLevel>(v.level);
+  wire_.value = v.value;
+  wire_.unit = borrow(v.unit);
+  wire_.location = to_wire(v.location);
+  wire_.message = borrow(v.message);
+}
+
+WireSample<BrickHealth>::WireSample(const BrickHealth& v) {
+  modules_.resize(v.modules.size());
+  for (std::size_t i = 0; i < v.modules.size(); ++i) {
+    const auto& m = v.modules[i];
+    auto& w = modules_[i];
+    w.name = borrow(m.name);
+    w.state = static_cast<sfc_report_ModuleState>(m.state);
+    w.frames_in = m.frames_in;
+    w.frames_out = m.frames_out;
+    w.drops = m.drops;
+    w.errors = m.errors;
+    w.restarts = m.restarts;
+    w.latency_ms = m.latency_ms;
+    w.last_error = borrow(m.last_error);
+  }
+  wire_.brick_id = borrow(v.brick_id);
+  wire_.sequence_number = v.sequence_number;
+  wire_.time_ns = v.time_ns;
+  wire_.modules._length = wire_.modules._maximum = static_cast<std::uint32_t>(modules_.size());
+  wire_.modules._buffer = modules_.data();
+  wire_.modules._release = false;
+}
+
+WireSample<GeometryBlob>::WireSample(const GeometryBlob& v) {
+  wire_.brick_id = borrow(v.brick_id);
+  wire_.sequence_number = v.sequence_number;
+  wire_.scan_id = v.scan_id;
+  wire_.time_ns = v.time_ns;
+  wire_.kind = static_cast<sfc_report_GeometryKind>(v.kind);
+  wire_.vertex_count = v.vertex_count;
+  wire_.face_count = v.face_count;
+  wire_.draco = borrow(v.draco);
+}
+
+SuperquadricReport from_wire(const sfc_report_SuperquadricReport& w) {
+  if (w.part_count != w.parts._length) {
+    std::ostringstream msg;
+    msg << "SuperquadricReport " << describe(w.brick_id, w.sequence_number) << ": part_count = "
+        << w.part_count << " but the sample carries " << w.parts._length
+        << " parts. Violated constraint: part_count == length(parts)";
+    throw MalformedSample(msg.str());
+  }
+  SuperquadricReport v;
+  v.brick_id = copy(w.brick_id);
+  v.sequence_number = w.sequence_number;
+  v.scan_id = w.scan_id;
+  v.time_ns = w.time_ns;
+  v.pass.vehicle_id = copy(w.pass.vehicle_id);
+  v.pass.pass_id = copy(w.pass.pass_id);
+  v.pass.pass_index = w.pass.pass_index;
+  v.pass.speed_m_per_s = w.pass.speed_m_per_s;
+  v.sensor_pose = from_wire_pose(w.sensor_pose);
+  std::copy(w.quantization.origin, w.quantization.origin + kParameterCount, v.quantization.origin.begin());
+  std::copy(w.quantization.step, w.quantization.step + kParameterCount, v.quantization.step.begin());
+  v.parts.resize(w.parts._length);
+  for (std::uint32_t i = 0; i < w.parts._length; ++i) {
+    const auto& wp = w.parts._buffer[i];
+    auto& p = v.parts[i];
+    p.label = wp.label;
+    std::copy(wp.codes, wp.codes + kParameterCount, p.codes.begin());
+    p.residual = {wp.residual.mean_m, wp.residual.median_m, wp.residual.p95_m, wp.residual.inlier_fraction};
+    p.point_count = wp.point_count;
+  }
+  v.unexplained_point_count = w.unexplained_point_count;
+  v.unexplained_points_draco = copy(w.unexplained_points_draco);
+  validate(v);
+  return v;
+}
+
+Alarm from_wire(const sfc_report_Alarm& w) {
+  Alarm v;
+  v.brick_id = copy(w.brick_id);
+  v.sequence_number = w.sequence_number;
+  v.time_ns = w.time_ns;
+  v.kind = copy(w.kind);
+  v.level = checked_enum<AlarmLevel>(static_cast<std::int64_t>(w.level), 3, "Alarm", "level",
+                                     describe(w.brick_id, w.sequence_number));
+  v.value = w.value;
+  v.unit = copy(w.unit);
+  v.location = from_wire_pose(w.location);
+  v.message = copy(w.message);
+  validate(v);
+  return v;
+}
+
+BrickHealth from_wire(const sfc_report_BrickHealth& w) {
+  BrickHealth v;
+  v.brick_id = copy(w.brick_id);
+  v.sequence_number = w.sequence_number;
+  v.time_ns = w.time_ns;
+  v.modules.resize(w.modules._length);
+  for (std::uint32_t i = 0; i < w.modules._length; ++i) {
+    const auto& wm = w.modules._buffer[i];
+    auto& m = v.modules[i];
+    m.name = copy(wm.name);
+    const std::string field = "modules[" + std::to_string(i) + "].state";
+    m.state = checked_enum<ModuleState>(static_cast<std::int64_t>(wm.state), 5, "BrickHealth",
+                                        field.c_str(), describe(w.brick_id, w.sequence_number));
+    m.frames_in = wm.frames_in;
+    m.frames_out = wm.frames_out;
+    m.drops = wm.drops;
+    m.errors = wm.errors;
+    m.restarts = wm.restarts;
+    m.latency_ms = wm.latency_ms;
+    m.last_error = copy(wm.last_error);
+  }
+  validate(v);
+  return v;
+}
+
+GeometryBlob from_wire(const sfc_report_GeometryBlob& w) {
+  GeometryBlob v;
+  v.brick_id = copy(w.brick_id);
+  v.sequence_number = w.sequence_number;
+  v.scan_id = w.scan_id;
+  v.time_ns = w.time_ns;
+  v.kind = checked_enum<GeometryKind>(static_cast<std::int64_t>(w.kind), 1, "GeometryBlob", "kind",
+                                      describe(w.brick_id, w.sequence_number));
+  v.vertex_count = w.vertex_count;
+  v.face_count = w.face_count;
+  v.draco = copy(w.draco);
+  validate(v);
+  return v;
+}
+
+const char* to_string(AlarmLevel level) {
+  switch (level) {
+    case AlarmLevel::info: return "info";
+    case AlarmLevel::warning: return "warning";
+    case AlarmLevel::alarm: return "alarm";
+    case AlarmLevel::critical: return "critical";
+  }
+  return "unknown";
+}
+
+const char* to_string(ModuleState state) {
+  switch (state) {
+    case ModuleState::loaded: return "loaded";
+    case ModuleState::configured: return "configured";
+    case ModuleState::running: return "running";
+    case ModuleState::stopped: return "stopped";
+    case ModuleState::failed: return "failed";
+    case ModuleState::restarting: return "restarting";
+  }
+  return "unknown";
+}
+
+const char* to_string(GeometryKind kind) {
+  switch (kind) {
+    case GeometryKind::point_cloud: return "point_cloud";
+    case GeometryKind::mesh: return "mesh";
+  }
+  return "unknown";
+}
+
+}  // namespace sfc::idl

@@ -1,0 +1,98 @@
+#include "sfc/idl/validation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sfc::idl {
+namespace {
+
+class Checker {
+ public:
+  Checker(const char* type, const std::string& brick_id, std::uint64_t seq)
+      : where_(std::string(type) + " '" + brick_id + "' #" + std::to_string(seq)) {}
+
+  template <class V>
+  [[noreturn]] void fail(const std::string& field, const V& value, const std::string& constraint) const {
+    std::ostringstream msg;
+    msg << where_ << ": " << field << " = " << value << ". Violated constraint: " << constraint;
+    throw MalformedSample(msg.str());
+  }
+
+  void finite(const std::string& field, double v) const {
+    if (!std::isfinite(v)) fail(field, v, "finite");
+  }
+  void finite_non_negative(const std::string& field, double v) const {
+    if (!std::isfinite(v) || v < 0.0) fail(field, v, "finite and >= 0");
+  }
+  void non_empty(const std::string& field, const std::string& v) const {
+    if (v.empty()) fail(field, "\"\"", "non-empty");
+  }
+  void pose(const std::string& field, const Pose& p) const {
+    double norm2 = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) finite(field + ".position[" + std::to_string(i) + "]", p.position[i]);
+    for (std::size_t i = 0; i < 4; ++i) {
+      finite(field + ".orientation[" + std::to_string(i) + "]", p.orientation[i]);
+      norm2 += p.orientation[i] * p.orientation[i];
+    }
+    // A quaternion is a rotation only when it is a unit; 1e-3 leaves room for float round trips.
+    if (std::abs(std::sqrt(norm2) - 1.0) > 1e-3) fail("|" + field + ".orientation|", std::sqrt(norm2), "|q| == 1 within 1e-3");
+  }
+
+ private:
+  std::string where_;
+};
+
+}  // namespace
+
+void validate(const SuperquadricReport& r) {
+  const Checker c("SuperquadricReport", r.brick_id, r.sequence_number);
+  c.non_empty("brick_id", r.brick_id);
+  c.finite_non_negative("pass.speed_m_per_s", r.pass.speed_m_per_s);
+  c.pose("sensor_pose", r.sensor_pose);
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    c.finite("quantization.origin[" + std::to_string(i) + "]", r.quantization.origin[i]);
+    c.finite_non_negative("quantization.step[" + std::to_string(i) + "]", r.quantization.step[i]);
+  }
+  for (std::size_t i = 0; i < r.parts.size(); ++i) {
+    const std::string p = "parts[" + std::to_string(i) + "].residual.";
+    c.finite_non_negative(p + "mean_m", r.parts[i].residual.mean_m);
+    c.finite_non_negative(p + "median_m", r.parts[i].residual.median_m);
+    c.finite_non_negative(p + "p95_m", r.parts[i].residual.p95_m);
+    const float inliers = r.parts[i].residual.inlier_fraction;
+    if (!(inliers >= 0.0F && inliers <= 1.0F)) c.fail(p + "inlier_fraction", inliers, "0 <= inlier_fraction <= 1");
+  }
+  const bool has_points = r.unexplained_point_count > 0;
+  if (has_points != !r.unexplained_points_draco.empty()) {
+    std::ostringstream value;
+    value << r.unexplained_point_count << " with " << r.unexplained_points_draco.size() << " Draco bytes";
+    c.fail("unexplained_point_count", value.str(),
+           "unexplained_point_count > 0 exactly when unexplained_points_draco is non-empty");
+  }
+}
+
+void validate(const Alarm& a) {
+  const Checker c("Alarm", a.brick_id, a.sequence_number);
+  c.non_empty("brick_id", a.brick_id);
+  c.non_empty("kind", a.kind);
+  c.finite("value", a.value);
+  c.pose("location", a.location);
+}
+
+void validate(const BrickHealth& h) {
+  const Checker c("BrickHealth", h.brick_id, h.sequence_number);
+  c.non_empty("brick_id", h.brick_id);
+  for (std::size_t i = 0; i < h.modules.size(); ++i) {
+    c.non_empty("modules[" + std::to_string(i) + "].name", h.modules[i].name);
+    c.finite_non_negative("modules[" + std::to_string(i) + "].latency_ms", h.modules[i].latency_ms);
+  }
+}
+
+void validate(const GeometryBlob& b) {
+  const Checker c("GeometryBlob", b.brick_id, b.sequence_number);
+  c.non_empty("brick_id", b.brick_id);
+  if (b.draco.empty()) c.fail("length(draco)", 0, "> 0");
+  if (b.kind == GeometryKind::point_cloud && b.face_count != 0)
+    c.fail("face_count", b.face_count, "face_count == 0 when kind == point_cloud");
+}
+
+}  // namespace sfc::idl

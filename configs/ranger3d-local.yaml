@@ -1,0 +1,31 @@
+# The simulated 3D range brick, printing to the console: no DDS needed. The DDS version of this
+# chain is ranger3d-sim.yaml.
+brick: ranger3d-local
+health_period: 5.0
+modules:
+  - name: scanner
+    kind: sensor
+    plugin: sim-scanner
+    config:
+      scene: scenes/sedan_exhaust.yaml
+      calibration: calibration/sim-ranger.yaml
+      realtime: false
+  - name: mesher
+    kind: fusion
+    plugin: range-mesh
+    inputs: {images: scanner.images}
+    config: {calibration: calibration/sim-ranger.yaml}
+  - name: segmenter
+    kind: fusion
+    plugin: segment
+    inputs: {mesh: mesher.mesh}
+  - name: fitter
+    kind: fusion
+    plugin: superquadric-fit
+    inputs: {parts: segmenter.parts}
+  - name: console
+    kind: comms
+    plugin: console
+    inputs:
+      frames: fitter.superquadrics
+      health: {from: brick.health, policy: drop-oldest, capacity: 4}

@@ -1,0 +1,29 @@
+// VertexAdjacency: the one-ring neighbours of every vertex of a mesh, in compressed rows. Built
+// once and shared by curvature, segmentation and cleaning, which all walk the mesh graph.
+//
+//   const sfc::geometry::VertexAdjacency adj(mesh);
+//   for (int u : adj.neighbours(v)) { ... }
+#pragma once
+
+#include "sfc/geometry/triangle_mesh.hpp"
+
+#include <span>
+#include <vector>
+
+namespace sfc::geometry {
+
+class VertexAdjacency {
+ public:
+  explicit VertexAdjacency(const TriangleMesh& mesh);
+
+  std::span<const int> neighbours(int v) const {
+    return {neighbours_.data() + offsets_[v], neighbours_.data() + offsets_[v + 1]};
+  }
+  int vertex_count() const noexcept { return static_cast<int>(offsets_.size()) - 1; }
+
+ private:
+  std::vector<int> offsets_;
+  std::vector<int> neighbours_;
+};
+
+}  // namespace sfc::geometry

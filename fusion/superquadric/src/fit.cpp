@@ -1,0 +1,243 @@
+#include "sfc/superquadric/fit.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include "density_filter.hpp"
+#include "initialize.hpp"
+#include "sfc/superquadric/canonicalize.hpp"
+#include "solver.hpp"
+
+namespace sfc::superquadric {
+namespace {
+
+std::string violated(const std::string& what, double value, const std::string& constraint) {
+  std::ostringstream s;
+  s << "FitOptions." << what << " = " << value << ". Violated constraint: " << constraint;
+  return s.str();
+}
+
+std::size_t free_parameter_count(Deformation d) {
+  return d == Deformation::kNone ? 11 : d == Deformation::kAll ? 15 : 13;
+}
+
+void check_points(std::span<const Eigen::Vector3d> points, const FitOptions& options) {
+  const std::size_t needed = free_parameter_count(options.deformation);
+  if (points.size() < needed) {
+    throw FitError("superquadric fit: got " + std::to_string(points.size()) + " points. Violated constraint: at least " +
+                   std::to_string(needed) + " points (one per free parameter with deformation '" +
+                   std::string(to_string(options.deformation)) + "')");
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) {
+      std::ostringstream s;
+      s << "superquadric fit: point " << i << " is (" << points[i].x() << ", " << points[i].y() << ", "
+        << points[i].z() << "). Violated constraint: every coordinate finite";
+      throw FitError(s.str());
+    }
+  }
+}
+
+std::vector<Eigen::Vector3d> subsample(std::span<const Eigen::Vector3d> points, std::size_t count, std::uint32_t seed) {
+  std::vector<Eigen::Vector3d> out(points.begin(), points.end());
+  if (out.size() <= count) return out;
+  std::mt19937 rng(seed);
+  // Partial Fisher-Yates: the first `count` entries become a uniform random subset.
+  for (std::size_t i = 0; i < count; ++i) {
+    std::uniform_int_distribution<std::size_t> pick(i, out.size() - 1);
+    std::swap(out[i], out[pick(rng)]);
+  }
+  out.resize(count);
+  return out;
+}
+
+std::vector<Eigen::Vector3d> free_space_samples(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
+                                                double scale) {
+  // Points just in front of each measured point, on its line of sight, are known to be empty.
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size() * 3);
+  for (const auto& p : points) {
+    const Eigen::Vector3d ray = p - viewpoint;
+    const double length = ray.norm();
+    if (length <= 0) continue;
+    for (double back : {0.01, 0.03, 0.1, 0.25}) {
+      const double step = std::min(back * scale, 0.9 * length);
+      out.push_back(p - ray / length * step);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string FitOptions::validate() const {
+  if (max_iterations < 1) return violated("max_iterations", max_iterations, "max_iterations >= 1");
+  if (start_iterations < 0) return violated("start_iterations", start_iterations, "start_iterations >= 0");
+  if (!(error_threshold >= 0)) return violated("error_threshold", error_threshold, "error_threshold >= 0");
+  if (max_points < 16) return violated("max_points", max_points, "max_points >= 16");
+  if (start_points < 16) return violated("start_points", start_points, "start_points >= 16");
+  if (viewpoint && !viewpoint->allFinite()) return "FitOptions.viewpoint is not finite. Violated constraint: finite x y z";
+  if (initial) {
+    const auto& p = *initial;
+    if (!(p.size.minCoeff() > 0)) return violated("initial.size (smallest)", p.size.minCoeff(), "a1, a2, a3 > 0");
+    if (!(p.epsilon1 >= kMinEpsilon && p.epsilon1 <= kMaxEpsilon))
+      return violated("initial.epsilon1", p.epsilon1, "0.1 <= epsilon1 <= 1.9");
+    if (!(p.epsilon2 >= kMinEpsilon && p.epsilon2 <= kMaxEpsilon))
+      return violated("initial.epsilon2", p.epsilon2, "0.1 <= epsilon2 <= 1.9");
+    if (!(std::abs(p.taper_x) <= 1)) return violated("initial.taper_x", p.taper_x, "-1 <= taper_x <= 1");
+    if (!(std::abs(p.taper_y) <= 1)) return violated("initial.taper_y", p.taper_y, "-1 <= taper_y <= 1");
+    if (!(p.bend_curvature >= 0)) return violated("initial.bend_curvature", p.bend_curvature, "bend_curvature >= 0");
+  }
+  return {};
+}
+
+FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (auto error = options.validate(); !error.empty()) throw FitError(error);
+  check_points(points, options);
+
+  // With the outlier model on, initialise from the dense core of the cloud only: scattered
+  // outliers would otherwise size and orient every start.
+  std::vector<Eigen::Vector3d> core;
+  std::span<const Eigen::Vector3d> init_points = points;
+  if (options.robust) {
+    const auto sample_for_density = subsample(points, 4 * static_cast<std::size_t>(options.max_points), options.seed + 7);
+    for (std::size_t i : detail::dense_points(sample_for_density)) core.push_back(sample_for_density[i]);
+    if (core.size() >= free_parameter_count(options.deformation)) init_points = core;
+  }
+  const detail::PrincipalFrame frame = detail::principal_frame(init_points);
+  const double spread = std::sqrt(frame.variances[2]);
+  if (!(spread > 0)) throw FitError("superquadric fit: all " + std::to_string(points.size()) + " points are identical. Violated constraint: points span a surface");
+  if (std::sqrt(frame.variances[1]) < 1e-9 * spread)
+    throw FitError("superquadric fit: the points are collinear. Violated constraint: points span a surface (two independent directions)");
+  const double scale = (frame.high - frame.low).norm();
+
+  detail::Problem problem;
+  problem.cost = options.cost;
+  problem.deformation = options.deformation;
+  problem.bounds.min_size = 1e-3 * scale;
+  problem.bounds.max_size = 4 * scale;
+  const auto sample = subsample(points, options.max_points, options.seed);
+
+  detail::OutlierModel outliers;
+  outliers.enabled = options.robust;
+  outliers.min_sigma = 1e-5 * scale;
+  Eigen::Vector3d lo = points[0], hi = points[0];
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  outliers.volume = std::max((hi - lo).cwiseMax(1e-3 * scale).prod(), 1e-300);
+
+  int iteration = 0;
+  const std::function<bool(const IterationReport&)>* callback = options.on_iteration ? &options.on_iteration : nullptr;
+  auto solve = [&](detail::Problem& prob, const Parameters& start, detail::OutlierModel& om, int iterations, int start_index) {
+    detail::SolveControl control{iterations, options.error_threshold, start_index, &iteration, callback};
+    return options.solver == Solver::kNloptLbfgs ? detail::nlopt_lbfgs(prob, start, om, control)
+                                                  : detail::levenberg_marquardt(prob, start, om, control);
+  };
+
+  problem.points = sample;
+  problem.weights.assign(problem.points.size(), 1.0);
+  if (options.viewpoint) {
+    problem.free_space = free_space_samples(subsample(sample, std::max<std::size_t>(16, sample.size() / 3), options.seed + 1),
+                                            *options.viewpoint, scale);
+  }
+  // Compares solutions on the same footing whatever their EM state: the sum of the smallest 75 %
+  // of squared radial residuals over the points in use.
+  auto score = [&](const Parameters& p) {
+    std::vector<double> d;
+    detail::radial_residuals(problem, p, d);
+    for (auto& v : d) v = v * v;
+    std::sort(d.begin(), d.end());
+    return std::accumulate(d.begin(), d.begin() + d.size() * 3 / 4, 0.0);
+  };
+
+  // 1. Starts: each axis assignment, a few iterations on a small subsample; keep the best.
+  Parameters best;
+  bool stopped = false;
+  int start_index = 0;
+  if (options.initial) {
+    best = *options.initial;
+  } else {
+    const auto guesses = detail::initial_guesses(frame);
+    detail::Problem small = problem;
+    const auto start_sample = subsample(init_points, options.start_points, options.seed + 3);
+    small.points.assign(start_sample.begin(), start_sample.end());
+    small.free_space.clear();
+    double best_score = HUGE_VAL;
+    for (std::size_t g = 0; g < guesses.size() && !stopped; ++g) {
+      small.weights.assign(small.points.size(), 1.0);
+      detail::OutlierModel om = outliers;
+      const auto outcome = solve(small, guesses[g], om, std::max(1, options.start_iterations), start_index++);
+      if (const double sc = score(outcome.parameters); sc < best_score) {
+        best_score = sc;
+        best = outcome.parameters;
+      }
+      stopped = outcome.stop_reason == "stopped by callback";
+    }
+  }
+
+  // 2. Refine the best start on all points in use.
+  detail::SolveOutcome outcome{best, 0, 0, "stopped by callback"};
+  detail::OutlierModel refined_outliers = outliers;
+  if (!stopped) outcome = solve(problem, best, refined_outliers, options.max_iterations, -1);
+  stopped = outcome.stop_reason == "stopped by callback";
+
+  // 3. Similar shapes (as EMS does): LM ends most often in a solution whose cross-section is
+  // mirrored (a box read as a diamond turned 45 degrees) or whose axes are permuted; refit from
+  // those and keep whichever explains the points better, until nothing improves.
+  double best_score = score(outcome.parameters);
+  detail::Problem probe = problem;
+  probe.points = subsample(sample, options.start_points, options.seed + 5);
+  probe.free_space.clear();
+  for (int round = 0; round < 2 && !stopped && !options.initial; ++round) {
+    bool improved = false;
+    const Parameters current = outcome.parameters;
+    for (const Parameters& candidate : detail::similar_shapes(current)) {
+      // Screen on the small subsample; refine on all points in use only a candidate that wins.
+      probe.weights.assign(probe.points.size(), 1.0);
+      detail::OutlierModel om = refined_outliers;
+      auto trial = solve(probe, candidate, om, std::max(1, options.start_iterations), start_index++);
+      stopped = trial.stop_reason == "stopped by callback";
+      if (stopped) break;
+      if (score(trial.parameters) >= best_score) continue;
+      problem.weights.assign(problem.points.size(), 1.0);
+      trial = solve(problem, trial.parameters, om, options.max_iterations, start_index++);
+      stopped = trial.stop_reason == "stopped by callback";
+      if (const double sc = score(trial.parameters); sc < 0.98 * best_score) {
+        best_score = sc;
+        outcome = trial;
+        refined_outliers = om;
+        improved = true;
+      }
+      if (stopped) break;
+    }
+    if (!improved) break;
+  }
+  outliers = refined_outliers;
+
+  FitResult result;
+  result.parameters = options.canonicalize ? canonicalize(outcome.parameters) : outcome.parameters;
+  result.cost = outcome.cost;
+  result.iterations = iteration;
+  result.stop_reason = outcome.stop_reason;
+  result.point_count = points.size();
+  result.residual = residual_statistics(result.parameters, points);
+  if (options.robust && outliers.sigma > 0) {
+    std::size_t inliers = 0;
+    for (const auto& p : points) {
+      const double d = radial_distance(result.parameters, p);
+      inliers += detail::inlier_probability(outliers, result.parameters, d) > 0.5;
+    }
+    result.inlier_fraction = static_cast<double>(inliers) / points.size();
+  }
+  result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace sfc::superquadric

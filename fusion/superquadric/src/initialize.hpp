@@ -1,0 +1,33 @@
+// Initial guesses from the principal axes of the points (the seed's oriented bounding box).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sfc/superquadric/model.hpp"
+
+namespace sfc::superquadric::detail {
+
+struct PrincipalFrame {
+  Eigen::Vector3d centre;
+  Eigen::Matrix3d axes;           // columns, ascending variance
+  Eigen::Vector3d variances;
+  Eigen::Vector3d low, high;      // extents along the axes (robust percentiles), relative to centre
+};
+
+PrincipalFrame principal_frame(std::span<const Eigen::Vector3d> points);
+
+/// One ellipsoid per choice of principal axis as the model's z axis, sized to the extents.
+std::vector<Parameters> initial_guesses(const PrincipalFrame& frame);
+
+/// The same surface (nearly) with the xy cross-section's exponent mirrored, e2 -> 2 - e2, the
+/// model turned 45 degrees about z and the xy sizes rescaled (exact for a square <-> a diamond).
+Parameters switched_cross_section(const Parameters& params);
+
+/// Candidates that describe (nearly) the same surface with other parameters: the switched cross
+/// section, and the two cyclic axis permutations with e1 and e2 exchanged.
+std::vector<Parameters> similar_shapes(const Parameters& params);
+
+}  // namespace sfc::superquadric::detail

@@ -1,0 +1,1 @@
+sfc_add_plugin(sim-scanner SOURCES sim_scanner.cpp LINK sfc::sim)

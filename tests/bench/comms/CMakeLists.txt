@@ -1,0 +1,16 @@
+# Benchmarks of the comms chain; they print figures and never fail on time (docs/comms.md).
+add_executable(bench_comms_report_size bench_report_size.cpp)
+target_link_libraries(bench_comms_report_size PRIVATE sfc::idl sfc::compress)
+target_include_directories(bench_comms_report_size PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../comms/idl/support)
+
+add_executable(bench_comms_dds bench_dds.cpp)
+target_link_libraries(bench_comms_dds PRIVATE sfc::dds)
+target_include_directories(bench_comms_dds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../comms/idl/support)
+target_compile_definitions(bench_comms_dds PRIVATE
+  SFC_DDS_LOOPBACK_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../../configs/dds/loopback.xml")
+
+# Smoke runs with tiny sizes so the benchmarks keep working; the figures come from full runs.
+add_test(NAME compress.bench_report_size_smoke COMMAND bench_comms_report_size --vertices 2000)
+add_test(NAME dds.bench_dds_smoke COMMAND bench_comms_dds --samples 20 --blobs 10 --no-ddsperf)
+set_tests_properties(compress.bench_report_size_smoke PROPERTIES LABELS compress TIMEOUT 60)
+set_tests_properties(dds.bench_dds_smoke PROPERTIES LABELS dds TIMEOUT 60)

@@ -1,0 +1,124 @@
+// EMS-protocol benchmark for sfc_superquadric: success rate (Chamfer < 0.1), median Chamfer and
+// median / 95th-percentile fit time per setting, plus the 15-parameter (tapered, bent) variant.
+//
+//   sfc-bench-superquadric [--trials 50] [--seed 2026] [--only SUBSTRING] [--solver lm|nlopt] [--cost radial|solina]
+#include <algorithm>
+#include <ctime>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "ems_protocol.hpp"
+#include "sfc/superquadric/fit.hpp"
+
+namespace sq = sfc::superquadric;
+namespace bench = sfc::superquadric::bench;
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+// CPU time of this thread: on a shared, loaded machine wall time mostly measures the scheduler.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int trials = 50;
+  unsigned seed = 2026;
+  std::string only;
+  sq::FitOptions base;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--trials") trials = std::stoi(next());
+    else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
+    else if (a == "--only") only = next();
+    else if (a == "--solver") base.solver = next() == "nlopt" ? sq::Solver::kNloptLbfgs : sq::Solver::kLevenbergMarquardt;
+    else if (a == "--cost") base.cost = next() == "solina" ? sq::Cost::kSolina : sq::Cost::kRadial;
+    else if (a == "--no-robust") base.robust = false;
+    else {
+      std::fprintf(stderr, "unknown argument '%s'; valid: --trials N --seed S --only SUBSTRING --solver lm|nlopt --cost radial|solina --no-robust\n", a.c_str());
+      return 2;
+    }
+  }
+  const bench::Setting settings[] = {
+      {"full", bench::View::kFull, 0, 0},
+      {"patch60", bench::View::kPatch, 0, 0},
+      {"patch60+noise0.1", bench::View::kPatch, 0.1, 0},
+      {"patch60+noise0.1+out40%", bench::View::kPatch, 0.1, 0.4},
+      {"half", bench::View::kHalf, 0, 0},
+      {"half+noise0.05+out10%", bench::View::kHalf, 0.05, 0.1},
+  };
+  double load[3] = {0, 0, 0};
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3) load[0] = -1;
+    std::fclose(f);
+  }
+  std::printf("# load average at start %.2f (machine has 2 cores)\n", load[0]);
+  std::printf("# sfc_superquadric EMS-protocol benchmark: %d trials/setting, seed %u, cost %s, solver %s\n", trials, seed,
+              std::string(sq::to_string(base.cost)).c_str(), base.solver == sq::Solver::kNloptLbfgs ? "nlopt-lbfgs" : "lm");
+  std::printf("%-6s %-26s %8s %9s %10s %9s %10s %9s %7s %7s\n", "model", "setting", "success", "medianCD", "median_ms",
+              "p95_ms", "cpu_med_ms", "cpu_p95", "points", "iters");
+  for (const bool deformed : {false, true}) {
+    for (const auto& s : settings) {
+      const std::string label = std::string(deformed ? "15p " : "11p ") + s.name;
+      if (!only.empty() && label.find(only) == std::string::npos) continue;
+      std::mt19937 rng(seed);
+      std::vector<double> cd, ms, cpu;
+      double points = 0, iterations = 0;
+      int success = 0;
+      sq::FitOptions options = base;
+      options.deformation = deformed ? sq::Deformation::kAll : sq::Deformation::kNone;
+      for (int t = 0; t < trials; ++t) {
+        const auto shape = bench::make_shape(rng, s, deformed);
+        const double c0 = thread_cpu_ms();
+        const auto fit = sq::fit_superquadric(shape.points, options);
+        cpu.push_back(thread_cpu_ms() - c0);
+        sq::Parameters truth = shape.truth;
+        cd.push_back(bench::surface_chamfer(truth, fit.parameters));
+        ms.push_back(fit.milliseconds);
+        success += cd.back() < 0.1;
+        points += shape.points.size();
+        iterations += fit.iterations;
+      }
+      std::printf("%-6s %-26s %7.0f%% %9.4f %10.2f %9.2f %10.2f %9.2f %7.0f %7.1f\n", deformed ? "15p" : "11p", s.name,
+                  100.0 * success / trials, quantile(cd, 0.5), quantile(ms, 0.5), quantile(ms, 0.95), quantile(cpu, 0.5),
+                  quantile(cpu, 0.95), points / trials, iterations / trials);
+      std::fflush(stdout);
+    }
+  }
+  // The size target: one 6,000-point part (full view, clean), time only.
+  if (only.empty() || std::string("6000").find(only) != std::string::npos || only == "6000") {
+    std::mt19937 rng(seed + 1);
+    std::vector<double> ms, cpu, cd;
+    sq::FitOptions options = base;
+    for (int t = 0; t < std::max(2, trials / 2); ++t) {
+      const auto truth = bench::random_truth(rng, false);
+      const auto points = sq::sample_surface(sq::surface_mesh(truth, 48), 6000, rng());
+      const double c0 = thread_cpu_ms();
+      const auto fit = sq::fit_superquadric(points, options);
+      cpu.push_back(thread_cpu_ms() - c0);
+      ms.push_back(fit.milliseconds);
+      cd.push_back(bench::surface_chamfer(truth, fit.parameters));
+    }
+    std::printf("%-6s %-26s %8s %9.4f %10.2f %9.2f %10.2f %9.2f %7d\n", "11p", "full, 6000 points", "", quantile(cd, 0.5),
+                quantile(ms, 0.5), quantile(ms, 0.95), quantile(cpu, 0.5), quantile(cpu, 0.95), 6000);
+  }
+  return 0;
+}

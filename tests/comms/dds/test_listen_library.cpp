@@ -1,0 +1,121 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "sfc/idl/c_conversion.hpp"
+#include "sfc/listen/reconstruction.hpp"
+#include "sfc/listen/render.hpp"
+#include "sfc/listen/scene_files.hpp"
+#include "sfc/listen/sequence_tracker.hpp"
+#include "superquadric_reports.hpp"
+#include "temp_directory.hpp"
+
+using namespace sfc;
+using Kind = listen::SequenceEvent::Kind;
+
+TEST(ListenSequence, GapsDuplicatesAndLateArrivals) {
+  listen::SequenceTracker t;
+  EXPECT_EQ(t.observe("a", 5).kind, Kind::first);   // a late joiner starts mid-stream
+  EXPECT_EQ(t.observe("a", 6).kind, Kind::next);
+  const auto gap = t.observe("a", 9);
+  EXPECT_EQ(gap.kind, Kind::gap);
+  EXPECT_EQ(gap.missing_from, 7U);
+  EXPECT_EQ(gap.missing_to, 8U);
+  EXPECT_EQ(t.missing(), 2U);
+  EXPECT_EQ(t.observe("a", 7).kind, Kind::late);
+  EXPECT_EQ(t.observe("a", 7).kind, Kind::duplicate);
+  EXPECT_EQ(t.observe("a", 6).kind, Kind::duplicate);
+  EXPECT_EQ(t.observe("b", 1).kind, Kind::first);   // streams are independent
+  EXPECT_EQ(t.missing(), 1U);
+  EXPECT_EQ(t.duplicates(), 2U);
+}
+
+TEST(ListenReconstruction, PartsComeBackWithinTheQuantizationBound) {
+  const auto report = test::superquadric_report(1, 150);
+  const auto scene = listen::reconstruct(report, 8);
+  const auto truth = test::exhaust_parts();
+  ASSERT_EQ(scene.parts.size(), truth.size());
+  for (std::size_t p = 0; p < truth.size(); ++p) {
+    for (std::size_t i = 0; i < compress::kParameterCount; ++i) {
+      EXPECT_LE(std::abs(scene.parts[p].parameters[i] - truth[p][i]), scene.parts[p].error_bound[i] * (1 + 1e-12));
+    }
+    EXPECT_EQ(scene.parts[p].mesh.triangles.size(), 6U * 8U * 8U * 2U);
+  }
+  EXPECT_EQ(scene.unexplained_points.size(), 150U);
+}
+
+TEST(ListenReconstruction, PointCountDisagreeingWithTheBlobIsMalformed) {
+  auto report = test::superquadric_report(3, 150);
+  report.unexplained_point_count = 151;
+  try {
+    listen::reconstruct(report);
+    FAIL();
+  } catch (const idl::MalformedSample& e) {
+    EXPECT_NE(std::string(e.what()).find("unexplained_point_count = 151 but the Draco blob holds 150 points"),
+              std::string::npos)
+        << e.what();
+  }
+  report = test::superquadric_report(4, 10);
+  report.unexplained_points_draco[0] ^= 0xff;
+  EXPECT_THROW(listen::reconstruct(report), idl::MalformedSample);
+}
+
+TEST(ListenRender, PartsAreDrawnOverABackgroundAndPointsAreVisible) {
+  listen::Reconstruction scene;
+  listen::PartGeometry sphere;
+  sphere.mesh = superquadric::surface_mesh(superquadric::Parameters{}, 16);   // unit sphere at the origin
+  scene.parts.push_back(sphere);
+  scene.unexplained_points = {{3.0F, 0.0F, 0.0F}};
+  const auto image = listen::render(scene, {.width = 200, .height = 100, .view_direction = {0, 1, 0}, .point_size = 3});
+  // Looking along +y with z up, +x is to the right: the scene spans x in [-1, 3], fitted to 90 % of
+  // the height (scale 45 px/m), so the sphere's centre is at pixel x = 100 - 45 and the point near 190.
+  EXPECT_EQ(image.pixel(0, 0), listen::kBackground);
+  EXPECT_NE(image.pixel(55, 50), listen::kBackground);
+  const auto centre = image.pixel(55, 50);
+  EXPECT_GT(centre[2], centre[0]) << "the first part is blue";
+  bool point_seen = false;
+  for (int x = image.width - 20; x < image.width; ++x)
+    for (int y = 0; y < image.height; ++y) point_seen |= image.pixel(x, y) == listen::kPointColour;
+  EXPECT_TRUE(point_seen);
+
+  test::TempDirectory dir("sfc-listen-png");
+  listen::write_png(image, dir.path() / "scene.png");
+  std::ifstream png(dir.path() / "scene.png", std::ios::binary);
+  char magic[8] = {};
+  png.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(ListenSceneFiles, PlyAndGltfDescribeTheSameGeometry) {
+  const auto scene = listen::reconstruct(test::superquadric_report(1, 40), 6);
+  test::TempDirectory dir("sfc-listen-files");
+  listen::write_ply(scene, dir.path() / "s.ply");
+  listen::write_gltf(scene, dir.path() / "s.gltf");
+  std::size_t vertices = 40, faces = 0;
+  for (const auto& p : scene.parts) vertices += p.mesh.vertices.size(), faces += p.mesh.triangles.size();
+
+  std::ifstream ply(dir.path() / "s.ply", std::ios::binary);
+  std::string line, header;
+  while (std::getline(ply, line) && line != "end_header") header += line + "\n";
+  EXPECT_NE(header.find("element vertex " + std::to_string(vertices) + "\n"), std::string::npos) << header;
+  EXPECT_NE(header.find("element face " + std::to_string(faces) + "\n"), std::string::npos) << header;
+  const auto body_start = ply.tellg();
+  ply.seekg(0, std::ios::end);
+  EXPECT_EQ(static_cast<std::size_t>(ply.tellg() - body_start), vertices * 15 + faces * 13);
+
+  const auto gltf = nlohmann::json::parse(std::ifstream(dir.path() / "s.gltf"));
+  EXPECT_EQ(gltf["asset"]["version"], "2.0");
+  ASSERT_EQ(gltf["meshes"].size(), scene.parts.size() + 1);
+  EXPECT_EQ(gltf["meshes"].back()["primitives"][0]["mode"], 0);   // points
+  std::size_t gltf_faces = 0;
+  for (std::size_t m = 0; m < scene.parts.size(); ++m) {
+    const int indices = gltf["meshes"][m]["primitives"][0]["indices"];
+    gltf_faces += gltf["accessors"][indices]["count"].get<std::size_t>() / 3;
+  }
+  EXPECT_EQ(gltf_faces, faces);
+  const std::string uri = gltf["buffers"][0]["uri"];
+  const std::size_t prefix = std::string("data:application/octet-stream;base64,").size();
+  EXPECT_EQ((uri.size() - prefix) / 4 * 3 - (uri.back() == '=' ? 1 : 0) - (uri[uri.size() - 2] == '=' ? 1 : 0),
+            gltf["buffers"][0]["byteLength"].get<std::size_t>());
+}

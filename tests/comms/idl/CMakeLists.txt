@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+add_executable(test_idl_report test_byte_encoding.cpp test_wire_conversion.cpp)
+target_link_libraries(test_idl_report PRIVATE sfc::idl GTest::gtest_main)
+target_include_directories(test_idl_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+gtest_discover_tests(test_idl_report TEST_PREFIX "idl." PROPERTIES LABELS idl)

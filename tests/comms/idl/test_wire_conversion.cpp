@@ -1,0 +1,60 @@
+#include <gtest/gtest.h>
+
+#include "sample_reports.hpp"
+#include "sfc/idl/c_conversion.hpp"
+
+using namespace sfc;
+
+TEST(IdlWireConversion, ReportRoundTripsThroughTheGeneratedStruct) {
+  const auto report = test::sample_report(11, 3);
+  const idl::WireSample<idl::SuperquadricReport> wire(report);
+  EXPECT_EQ(wire.get()->part_count, 3U);
+  EXPECT_EQ(wire.get()->parts._length, 3U);
+  EXPECT_EQ(wire.get()->parts._buffer[2].codes[14], report.parts[2].codes[14]);
+  EXPECT_STREQ(wire.get()->pass.vehicle_id, "vehicle-XY12");
+  EXPECT_EQ(idl::from_wire(*wire.get()), report);
+}
+
+TEST(IdlWireConversion, OtherTypesRoundTrip) {
+  const auto alarm = test::sample_alarm(2);
+  EXPECT_EQ(idl::from_wire(*idl::WireSample<idl::Alarm>(alarm).get()), alarm);
+  const auto health = test::sample_health(3);
+  EXPECT_EQ(idl::from_wire(*idl::WireSample<idl::BrickHealth>(health).get()), health);
+  const auto blob = test::sample_blob(4);
+  EXPECT_EQ(idl::from_wire(*idl::WireSample<idl::GeometryBlob>(blob).get()), blob);
+}
+
+TEST(IdlWireConversion, PartCountDisagreeingWithPayloadIsRejected) {
+  const auto report = test::sample_report(12, 2);
+  const idl::WireSample<idl::SuperquadricReport> wire(report);
+  sfc_report_SuperquadricReport bad = *wire.get();
+  bad.part_count = 3;
+  try {
+    idl::from_wire(bad);
+    FAIL();
+  } catch (const idl::MalformedSample& e) {
+    EXPECT_STREQ(e.what(),
+                 "SuperquadricReport 'ranger3d-01' #12: part_count = 3 but the sample carries 2 parts. "
+                 "Violated constraint: part_count == length(parts)");
+  }
+}
+
+TEST(IdlWireConversion, UnknownEnumValueIsRejected) {
+  const auto alarm = test::sample_alarm(2);
+  const idl::WireSample<idl::Alarm> wire(alarm);
+  sfc_report_Alarm bad = *wire.get();
+  bad.level = static_cast<sfc_report_AlarmLevel>(7);
+  try {
+    idl::from_wire(bad);
+    FAIL();
+  } catch (const idl::MalformedSample& e) {
+    EXPECT_NE(std::string(e.what()).find("level = 7. Violated constraint: 0 <= level <= 3"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(IdlWireConversion, TopicNamesAreDistinctAndTypeNamesComeFromTheIdl) {
+  EXPECT_STREQ(idl::TopicTraits<idl::SuperquadricReport>::descriptor()->m_typename, "sfc::report::SuperquadricReport");
+  EXPECT_STREQ(idl::TopicTraits<idl::Alarm>::descriptor()->m_typename, "sfc::report::Alarm");
+  EXPECT_STRNE(idl::TopicTraits<idl::Alarm>::topic_name, idl::TopicTraits<idl::BrickHealth>::topic_name);
+}

@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+add_executable(test_spool test_spool.cpp test_spool_crash.cpp)
+target_link_libraries(test_spool PRIVATE sfc::spool sfc::idl GTest::gtest_main)
+target_include_directories(test_spool PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../idl/support)
+gtest_discover_tests(test_spool TEST_PREFIX "spool." PROPERTIES LABELS spool)

@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+find_program(SFC_DRACO_DECODER_PROGRAM draco_decoder)
+add_executable(test_compress test_parameter_quantization.cpp test_draco_codec.cpp)
+target_link_libraries(test_compress PRIVATE sfc::compress GTest::gtest_main)
+target_compile_definitions(test_compress PRIVATE SFC_DRACO_DECODER="${SFC_DRACO_DECODER_PROGRAM}")
+gtest_discover_tests(test_compress TEST_PREFIX "compress." PROPERTIES LABELS compress)

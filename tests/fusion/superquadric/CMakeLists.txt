@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(sfc_superquadric_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sfc::superquadric GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SFC_REAL_CLOUDS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real-clouds")
+  gtest_discover_tests(${name} TEST_PREFIX "superquadric." PROPERTIES LABELS superquadric DISCOVERY_TIMEOUT 30)
+endfunction()
+
+sfc_superquadric_test(test_superquadric_model model_test.cpp mesh_test.cpp)
+sfc_superquadric_test(test_superquadric_cost cost_test.cpp)
+sfc_superquadric_test(test_superquadric_fit fit_test.cpp)
+sfc_superquadric_test(test_superquadric_multi_part multi_part_test.cpp)
+sfc_superquadric_test(test_superquadric_real_clouds real_cloud_test.cpp)

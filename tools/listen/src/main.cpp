@@ -1,0 +1,157 @@
+// sfc-listen: subscribe to a brick's reports, alarms, health and geometry, and show them.
+//   sfc listen [--partition P]... [--out DIR] [--json] [--count N] [--timeout S]
+// No --partition means every partition ("*"). The Cyclone config comes from CYCLONEDDS_URI, as
+// for any Cyclone program, unless --config names a file.
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "sfc/dds/endpoint.hpp"
+#include "sfc/listen/printing.hpp"
+#include "sfc/listen/reconstruction.hpp"
+#include "sfc/listen/render.hpp"
+#include "sfc/listen/scene_files.hpp"
+#include "sfc/listen/sequence_tracker.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t stop_requested = 0;
+void request_stop(int) { stop_requested = 1; }
+
+double latency_ms(std::int64_t source_ns, std::int64_t receive_ns) {
+  return source_ns > 0 ? static_cast<double>(receive_ns - source_ns) * 1e-6 : 0.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace sfc;
+  CLI::App app{"Subscribe to SFC bricks over DDS: print reports, alarms and health as they arrive, flag sequence "
+               "gaps and duplicates, and write each report's reconstruction (PLY, glTF, PNG).",
+               "sfc listen"};
+  std::vector<std::string> partitions;
+  std::string out_dir, config;
+  bool json = false;
+  std::uint64_t count = 0;
+  double timeout_s = 0.0;
+  std::uint32_t domain = DDS_DOMAIN_DEFAULT;
+  int resolution = 24;
+  app.add_option("--partition,-p", partitions, "collection point(s) to listen to; DDS wildcards allowed (default: *)");
+  app.add_option("--out,-o", out_dir, "directory for <brick>-<seq>.ply/.gltf/.png of each report");
+  app.add_flag("--json", json, "one JSON object per line instead of text");
+  app.add_option("--count,-n", count, "exit after this many reports (0: never)");
+  app.add_option("--timeout,-t", timeout_s, "exit after this many seconds (0: never); with --count, fail if short")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--domain", domain, "DDS domain id (default: the config's, else 0)");
+  app.add_option("--config", config, "Cyclone XML config file (default: CYCLONEDDS_URI)")->check(CLI::ExistingFile);
+  app.add_option("--resolution", resolution, "superquadric mesh resolution for --out")->check(CLI::Range(2, 128));
+  CLI11_PARSE(app, argc, argv);
+  if (partitions.empty()) partitions = {"*"};
+  if (!config.empty() && domain == DDS_DOMAIN_DEFAULT) domain = 0;
+
+  if (!out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec) {
+      std::cerr << "sfc listen: cannot create --out directory '" << out_dir << "': " << ec.message() << "\n";
+      return 2;
+    }
+  }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+
+  try {
+    dds::Participant participant({.domain_id = domain, .config_file = config});
+    dds::Topic<idl::SuperquadricReport> report_topic(participant);
+    dds::Topic<idl::Alarm> alarm_topic(participant);
+    dds::Topic<idl::BrickHealth> health_topic(participant);
+    dds::Topic<idl::GeometryBlob> blob_topic(participant);
+    const dds::QosOptions qos{.history_depth = 64};
+    dds::Reader<idl::SuperquadricReport> reports(participant, report_topic, partitions, qos);
+    dds::Reader<idl::Alarm> alarms(participant, alarm_topic, partitions, qos);
+    dds::Reader<idl::BrickHealth> health(participant, health_topic, partitions, {.history_depth = 1});
+    dds::Reader<idl::GeometryBlob> blobs(participant, blob_topic, partitions, {.history_depth = 4});
+
+    listen::SequenceTracker tracker;
+    std::uint64_t received = 0;
+    const auto started = std::chrono::steady_clock::now();
+    auto emit = [&](const std::string& text) {
+      std::cout << text;
+      std::cout.flush();
+    };
+    auto track = [&](const std::string& stream, std::uint64_t seq) {
+      emit(listen::format_sequence_event(stream, seq, tracker.observe(stream, seq), json));
+    };
+
+    while (stop_requested == 0) {
+      if (count > 0 && received >= count) break;
+      if (timeout_s > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= timeout_s) {
+        if (count > 0) {
+          std::cerr << "sfc listen: timeout after " << timeout_s << " s: received " << received << " of " << count
+                    << " reports\n";
+          return 1;
+        }
+        break;
+      }
+      reports.wait(std::chrono::milliseconds(20));
+      for (auto& s : reports.take()) {
+        if (!s.value) {
+          emit(listen::format_error("malformed report", s.error, json));
+          continue;
+        }
+        const auto& r = *s.value;
+        track(r.brick_id + "/report", r.sequence_number);
+        emit(listen::format_report(r, listen::part_parameters(r), latency_ms(s.source_time_ns, s.receive_time_ns), json));
+        ++received;
+        if (!out_dir.empty()) {
+          try {
+            const auto scene = listen::reconstruct(r, resolution);
+            const std::filesystem::path base =
+                std::filesystem::path(out_dir) / (r.brick_id + "-" + std::to_string(r.sequence_number));
+            listen::write_ply(scene, base.string() + ".ply");
+            listen::write_gltf(scene, base.string() + ".gltf");
+            listen::write_png(listen::render(scene), base.string() + ".png");
+          } catch (const std::exception& e) {
+            emit(listen::format_error("reconstruction of " + r.brick_id + " #" + std::to_string(r.sequence_number), e.what(), json));
+          }
+        }
+      }
+      for (auto& s : alarms.take()) {
+        if (!s.value) {
+          emit(listen::format_error("malformed alarm", s.error, json));
+          continue;
+        }
+        track(s.value->brick_id + "/alarm", s.value->sequence_number);
+        emit(listen::format_alarm(*s.value, latency_ms(s.source_time_ns, s.receive_time_ns), json));
+      }
+      for (auto& s : health.take()) {
+        if (s.value) emit(listen::format_health(*s.value, json));
+        else emit(listen::format_error("malformed health", s.error, json));
+      }
+      for (auto& s : blobs.take()) {
+        if (!s.value) {
+          emit(listen::format_error("malformed geometry", s.error, json));
+          continue;
+        }
+        emit(listen::format_blob(*s.value, json));
+        if (!out_dir.empty()) {
+          const auto path = std::filesystem::path(out_dir) /
+                            (s.value->brick_id + "-geometry-" + std::to_string(s.value->sequence_number) + ".drc");
+          std::ofstream(path, std::ios::binary)
+              .write(reinterpret_cast<const char*>(s.value->draco.data()), static_cast<std::streamsize>(s.value->draco.size()));
+        }
+      }
+    }
+    if (tracker.missing() > 0 || tracker.duplicates() > 0) {
+      std::cerr << "sfc listen: " << received << " reports, " << tracker.missing() << " sequence numbers missing, "
+                << tracker.duplicates() << " duplicates\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "sfc listen: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
