@@ -2,6 +2,7 @@
 # chain is ranger3d-sim.yaml.
 brick: ranger3d-local
 health_period: 5.0
+supervision: {watchdog: 60}   # a 512-profile image is fitted in seconds, not milliseconds
 modules:
   - name: scanner
     kind: sensor
@@ -10,6 +11,7 @@ modules:
       scene: scenes/sedan_exhaust.yaml
       calibration: calibration/sim-ranger.yaml
       realtime: false
+      passes: 1
   - name: mesher
     kind: fusion
     plugin: range-mesh

@@ -254,6 +254,12 @@ bool Brick::wait(std::chrono::milliseconds timeout) {
 void Brick::supervise() {
   auto now = std::chrono::steady_clock::now();
   for (auto& m : modules_) m->check_watchdog(now);
+  // Once every sensor has ended its stream, health stops too, so the brick can drain and end.
+  if (started_ && health_open_ &&
+      std::all_of(modules_.begin(), modules_.end(), [](const auto& m) { return !m->is_source() || m->finished(); })) {
+    emit_health();
+    close_health();
+  }
   if (started_ && health_open_ && manifest_.health_period_s > 0 && now >= next_health_) {
     next_health_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(manifest_.health_period_s));

@@ -39,7 +39,11 @@ std::string sink_module(const sfc::test::ScratchDir& dir, const std::string& inp
 
 TEST(RuntimePipeline, MovesAMillionFramesWithNoLossUnderBlock) {
   sfc::test::ScratchDir dir;
+#if defined(__SANITIZE_THREAD__)
+  const uint64_t n = 100000;  // ThreadSanitizer makes every lock ~10x slower
+#else
   const uint64_t n = 1000000;
+#endif
   auto r = run_to_end(dir, "modules:\n  - name: src\n    kind: sensor\n    plugin: test-source\n    config: {count: " +
                                std::to_string(n) +
                                "}\n  - name: relay\n    kind: fusion\n    plugin: test-relay\n    inputs:\n      in: "

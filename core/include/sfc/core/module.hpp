@@ -78,6 +78,7 @@ class ModuleRunner {
   void abort();
   void join();
   bool finished() const { return finished_.load(); }
+  bool is_source() const { return ticks_; }
 
   ModuleHealth health(bool reset_latency);
   // Called by the brick's supervisor: flags a process() call running longer than the watchdog.
