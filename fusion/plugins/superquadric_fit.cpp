@@ -24,9 +24,15 @@ class SuperquadricFit : public sfc::Module {
   void process(uint32_t, const sfc::Frame& in) override {
     auto mesh = in.mesh();
     auto xyz = mesh.positions();
-    std::vector<Eigen::Vector3d> points(mesh.vertex_count());
-    for (size_t i = 0; i < points.size(); ++i) points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
-    std::vector<int> labels(mesh.vertex_labels().begin(), mesh.vertex_labels().end());
+    // Label -1 is what segmentation could not assign to a part: no superquadric for it.
+    std::vector<Eigen::Vector3d> points;
+    std::vector<int> labels;
+    auto vertex_labels = mesh.vertex_labels();
+    for (size_t i = 0; i < mesh.vertex_count(); ++i) {
+      if (vertex_labels[i] < 0) continue;
+      points.emplace_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+      labels.push_back(vertex_labels[i]);
+    }
     auto result = sfc::superquadric::fit_parts(points, labels, options_);
     auto out = host().make_superquadric_set(static_cast<uint32_t>(result.fitted.size()));
     for (size_t i = 0; i < result.fitted.size(); ++i) {
