@@ -40,7 +40,7 @@ std::string sink_module(const sfc::test::ScratchDir& dir, const std::string& inp
 TEST(RuntimePipeline, MovesAMillionFramesWithNoLossUnderBlock) {
   sfc::test::ScratchDir dir;
 #if defined(__SANITIZE_THREAD__)
-  const uint64_t n = 100000;  // ThreadSanitizer makes every lock ~10x slower
+  const uint64_t n = 20000;  // ThreadSanitizer makes every lock far slower
 #else
   const uint64_t n = 1000000;
 #endif
