@@ -155,7 +155,8 @@ TEST(RuntimePipeline, HealthFramesReachAModuleThatAsksForThem) {
   ASSERT_EQ(report["health"].size(), 2u);
   EXPECT_EQ(report["health"][0]["module"], "src");
   EXPECT_EQ(report["health"][0]["state"], "running");
-  EXPECT_GT(report["health"][0]["in"], -1);
+  EXPECT_EQ(report["health"][1]["module"], "sink");
+  EXPECT_GT(report["health"][1]["in"], 0) << "the sink's row counts the frames it had taken";
 }
 
 TEST(RuntimePipeline, InputsReachTheirPortWhateverTheManifestOrder) {
@@ -168,12 +169,7 @@ TEST(RuntimePipeline, InputsReachTheirPortWhateverTheManifestOrder) {
                     "      health: {from: brick.health, policy: drop-oldest, capacity: 4}\n      in: src.out\n"
                     "    config: {report: " + (dir / "sink.json").string() + "}\n")));
   ASSERT_FALSE(brick->start());
-  while (!brick->modules()[0]->finished()) {
-    brick->supervise();
-    std::this_thread::sleep_for(5ms);
-  }
-  brick->request_stop();
-  ASSERT_TRUE(brick->wait(10s));
+  ASSERT_TRUE(brick->wait(20s)) << "the brick ends by itself once its only sensor ends";
   brick.reset();
   auto report = sfc::test::read_report(dir / "sink.json");
   EXPECT_EQ(report["frames"], 200);
