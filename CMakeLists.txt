@@ -12,6 +12,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(GNUInstallDirs)
+add_compile_definitions(SFC_VERSION="${PROJECT_VERSION}")
 include(CTest)
 
 # Build tree mirrors the installed tree: executables in bin/, plugins in lib/sfc/plugins/,

@@ -28,5 +28,4 @@ configure_file(src/embedded_manifest.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded
 
 add_executable(sfc-brick src/main.cpp)
 target_link_libraries(sfc-brick PRIVATE sfc::core CLI11::CLI11)
-target_compile_definitions(sfc-brick PRIVATE SFC_VERSION="${PROJECT_VERSION}")
 install(TARGETS sfc-brick RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

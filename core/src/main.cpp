@@ -10,10 +10,6 @@
 #include "sfc/manifest/manifest.hpp"
 #include "sfc/plugin.h"
 
-#ifndef SFC_VERSION
-#define SFC_VERSION "0.0.0"
-#endif
-
 namespace fs = std::filesystem;
 using namespace sfc::core;
 

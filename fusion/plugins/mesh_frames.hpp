@@ -37,8 +37,9 @@ inline geometry::TriangleMesh to_mesh(const MeshView& view) {
 }
 
 inline MeshOut make_mesh_frame(Host& host, const geometry::TriangleMesh& mesh) {
-  uint32_t flags = (mesh.has_normals() ? SFC_HAS_NORMALS : 0u) | (mesh.has_vertex_labels() ? SFC_HAS_VERTEX_LABELS : 0u) |
-                   (mesh.has_face_labels() ? SFC_HAS_FACE_LABELS : 0u);
+  uint32_t flags = (mesh.has_normals() ? uint32_t{SFC_HAS_NORMALS} : 0u) |
+                   (mesh.has_vertex_labels() ? uint32_t{SFC_HAS_VERTEX_LABELS} : 0u) |
+                   (mesh.has_face_labels() ? uint32_t{SFC_HAS_FACE_LABELS} : 0u);
   auto out = host.make_mesh(mesh.vertex_count(), mesh.triangle_count(), flags);
   auto xyz = out.positions();
   for (size_t i = 0; i < mesh.vertices.size(); ++i)

@@ -12,6 +12,7 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{"Clean a mesh: outliers, small components, smoothing, small holes (sfc clean)"};
+  app.set_version_flag("--version", "sfc-clean " SFC_VERSION);
   std::string input, output;
   int min_component = 100, outlier_k = 0, holes = 0;
   double outlier_sigmas = 3.0;

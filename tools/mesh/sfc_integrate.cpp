@@ -14,6 +14,7 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{"Integrate registered passes into one mesh (sfc integrate)"};
+  app.set_version_flag("--version", "sfc-integrate " SFC_VERSION);
   std::vector<std::string> inputs;
   std::string poses_path, output;
   bool ascii = false;

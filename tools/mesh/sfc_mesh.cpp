@@ -12,6 +12,7 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{"Triangulate an organized range scan into a mesh (sfc mesh)"};
+  app.set_version_flag("--version", "sfc-mesh " SFC_VERSION);
   std::string input, output;
   int pass = 0;
   bool ascii = false;

@@ -15,6 +15,7 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{"Register SOURCE onto TARGET by point-to-plane ICP (sfc register)"};
+  app.set_version_flag("--version", "sfc-register " SFC_VERSION);
   std::string source_path, target_path, aligned_path;
   std::vector<double> init;
   bool json = false;

@@ -16,6 +16,7 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{"Segment a mesh into parts by Fast Marching Watersheds (sfc segment)"};
+  app.set_version_flag("--version", "sfc-segment " SFC_VERSION);
   std::string input, output;
   bool json = false, ascii = false;
   sfc::geometry::WatershedOptions o;

@@ -19,6 +19,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate sheet-of-light scans of an undercarriage scene (docs/simulator.md)", "sfc scan"};
+  app.set_version_flag("--version", "sfc-scan " SFC_VERSION);
   std::string scene_file, output;
   std::size_t passes = 0;
   std::uint64_t seed = 1;

@@ -22,6 +22,7 @@ namespace sq = sfc::superquadric;
 
 int main(int argc, char** argv) {
   CLI::App app{"Fit superquadrics (15 parameters: size, shape, pose, tapering, bending) to a point cloud.", "sfc-fit"};
+  app.set_version_flag("--version", "sfc-fit " SFC_VERSION);
   std::string input, output, cost = "radial", deform = "none";
   std::vector<double> viewpoint;
   bool json = false, no_robust = false;

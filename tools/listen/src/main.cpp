@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Subscribe to SFC bricks over DDS: print reports, alarms and health as they arrive, flag sequence "
                "gaps and duplicates, and write each report's reconstruction (PLY, glTF, PNG).",
                "sfc listen"};
+  app.set_version_flag("--version", "sfc-listen " SFC_VERSION);
   std::vector<std::string> partitions;
   std::string out_dir, config;
   bool json = false;
