@@ -1,5 +1,6 @@
 // Fits on real depth-sensor clouds (the shared data folder beside the checkout, ../shared/data/real-clouds, see its README): no ground truth,
 // so the checks are what is known about the objects and the residuals.
+#include <filesystem>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -49,6 +50,8 @@ std::string cloud(const char* name) { return std::string(SFC_REAL_CLOUDS_DIR) + 
 }  // namespace
 
 TEST(SuperquadricRealClouds, BallIsASphere) {
+  if (!std::filesystem::exists(std::string(SFC_REAL_CLOUDS_DIR) + "/ball.pcd"))
+    GTEST_SKIP() << "the shared real clouds are not beside this checkout (" SFC_REAL_CLOUDS_DIR ")";
   const auto pts = read_xyz_pcd(cloud("ball.pcd"));
   ASSERT_GT(pts.size(), 12000u);
   const auto fit = sq::fit_superquadric(pts);
@@ -62,6 +65,8 @@ TEST(SuperquadricRealClouds, BallIsASphere) {
 }
 
 TEST(SuperquadricRealClouds, CupAndVaseFitWithinSensorNoise) {
+  if (!std::filesystem::exists(std::string(SFC_REAL_CLOUDS_DIR) + "/ball.pcd"))
+    GTEST_SKIP() << "the shared real clouds are not beside this checkout (" SFC_REAL_CLOUDS_DIR ")";
   for (const char* name : {"cup.pcd", "vase.pcd"}) {
     const auto pts = read_xyz_pcd(cloud(name));
     ASSERT_GT(pts.size(), 6000u) << name;
@@ -81,6 +86,8 @@ TEST(SuperquadricRealClouds, CupAndVaseFitWithinSensorNoise) {
 }
 
 TEST(SuperquadricRealClouds, CupIsACylinderAndVaseIsRound) {
+  if (!std::filesystem::exists(std::string(SFC_REAL_CLOUDS_DIR) + "/ball.pcd"))
+    GTEST_SKIP() << "the shared real clouds are not beside this checkout (" SFC_REAL_CLOUDS_DIR ")";
   sq::FitOptions options;
   options.deformation = sq::Deformation::kAll;
   const auto cup = sq::fit_superquadric(read_xyz_pcd(cloud("cup.pcd")), options).parameters;
