@@ -277,13 +277,7 @@ void Brick::emit_health() {
   std::vector<ModuleHealth> snapshot;
   for (auto& m : modules_) snapshot.push_back(m->health(true));
   for (const auto& h : snapshot)
-    log::debug("health", {{"module", h.module},
-                          {"state", state_name(h.state)},
-                          {"in", std::to_string(h.frames_in)},
-                          {"out", std::to_string(h.frames_out)},
-                          {"drops", std::to_string(h.drops)},
-                          {"errors", std::to_string(h.errors)},
-                          {"restarts", std::to_string(h.restarts)}});
+    log_health(log::Level::debug, "health", h);
   if (health_consumers_.empty()) return;
   auto l = *layout::health(static_cast<uint32_t>(snapshot.size()));
   sfc_frame* f = frames::create(SFC_FRAME_HEALTH, l.total);

@@ -28,14 +28,7 @@ void log_problems(const char* what, const manifest::ManifestError& e) {
 }
 
 void log_summary(Brick& brick) {
-  for (const auto& h : brick.health())
-    log::info("module summary", {{"module", h.module},
-                                 {"state", state_name(h.state)},
-                                 {"in", std::to_string(h.frames_in)},
-                                 {"out", std::to_string(h.frames_out)},
-                                 {"drops", std::to_string(h.drops)},
-                                 {"errors", std::to_string(h.errors)},
-                                 {"restarts", std::to_string(h.restarts)}});
+  for (const auto& h : brick.health()) log_health(log::Level::info, "module summary", h);
 }
 
 // Waits up to `timeout` for one of the blocked signals; 0 when none came.

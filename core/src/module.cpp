@@ -38,6 +38,17 @@ const char* state_name(ModuleState s) {
   return "?";
 }
 
+void log_health(log::Level level, std::string_view message, const ModuleHealth& h) {
+  log::write(level, message,
+             {{"module", h.module},
+              {"state", state_name(h.state)},
+              {"in", std::to_string(h.frames_in)},
+              {"out", std::to_string(h.frames_out)},
+              {"drops", std::to_string(h.drops)},
+              {"errors", std::to_string(h.errors)},
+              {"restarts", std::to_string(h.restarts)}});
+}
+
 ModuleRunner::ModuleRunner(const manifest::ModuleSpec& spec, std::shared_ptr<PluginLibrary> library,
                            std::string config_json, const BrickContext& context)
     : name_(spec.name), library_(std::move(library)), config_json_(std::move(config_json)), context_(context) {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "sfc/core/inbox.hpp"
+#include "sfc/core/log.hpp"
 #include "sfc/core/plugin_library.hpp"
 #include "sfc/manifest/manifest.hpp"
 #include "sfc/plugin.h"
@@ -47,6 +48,9 @@ struct ModuleHealth {
   double latency_mean_us, latency_max_us;
   std::string last_error;
 };
+
+// One log line with a module's counters: the health log and the exit summary read the same.
+void log_health(log::Level level, std::string_view message, const ModuleHealth& h);
 
 class ModuleRunner {
  public:
