@@ -40,9 +40,18 @@ add_executable(sfc_interop_fastdds_subscriber fastdds_subscriber.cpp sample_json
 target_include_directories(sfc_interop_fastdds_subscriber PRIVATE ${_gen} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sfc_interop_fastdds_subscriber PRIVATE fastrtps fastcdr nlohmann_json::nlohmann_json
                       CLI11::CLI11)
+
+# The other direction: a brick written with Fast DDS. It builds its samples with the same
+# sent_samples.hpp as the test (the brick's plain C++ report types and Draco; no Cyclone in it).
+add_executable(sfc_interop_fastdds_publisher fastdds_publisher.cpp ${_gen_sources})
+target_include_directories(sfc_interop_fastdds_publisher PRIVATE ${_gen} ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/comms/idl/include ${CMAKE_CURRENT_SOURCE_DIR}/../idl/support)
+target_link_libraries(sfc_interop_fastdds_publisher PRIVATE fastrtps fastcdr sfc::compress CLI11::CLI11)
+
 # The subscriber is the foreign peer, not code under test: it is built without SFC_SANITIZE. Under
 # ASan, Fast DDS 2.9 itself (libfastrtps, statistics reader teardown) reports a new/delete size
-# mismatch when a participant is deleted; the Cyclone side of the test stays sanitized.
+# mismatch when a participant is deleted; the Cyclone side of the test stays sanitized. (The
+# publisher links the sanitized sfc::compress, so it stays sanitized and turns that one check off.)
 foreach(_property COMPILE_OPTIONS LINK_OPTIONS)
   get_target_property(_options sfc_interop_fastdds_subscriber ${_property})
   if(_options)
@@ -51,16 +60,19 @@ foreach(_property COMPILE_OPTIONS LINK_OPTIONS)
   endif()
 endforeach()
 
-# The test: Cyclone writers (sfc::dds) in the test process, the Fast DDS subscriber as a child.
+# The tests: Cyclone writers (sfc::dds) in the test process and the Fast DDS subscriber as a child;
+# the Fast DDS publisher as a child and Cyclone readers (sfc::dds, sfc listen) on the other end.
 find_package(GTest REQUIRED)
 find_program(SFC_DRACO_DECODER_PROGRAM draco_decoder)
-add_executable(test_interop_fastdds test_fastdds_interop.cpp)
+add_executable(test_interop_fastdds test_fastdds_interop.cpp test_fastdds_publisher_interop.cpp)
 target_link_libraries(test_interop_fastdds PRIVATE sfc::dds sfc::compress nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(test_interop_fastdds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../idl/support)
 target_compile_definitions(test_interop_fastdds PRIVATE
   SFC_DDS_LOOPBACK_CONFIG="${PROJECT_SOURCE_DIR}/configs/dds/loopback.xml"
   SFC_INTEROP_FASTDDS_PROFILE="${CMAKE_CURRENT_SOURCE_DIR}/fastdds-loopback.xml"
   SFC_INTEROP_SUBSCRIBER="$<TARGET_FILE:sfc_interop_fastdds_subscriber>"
+  SFC_INTEROP_PUBLISHER="$<TARGET_FILE:sfc_interop_fastdds_publisher>"
+  SFC_LISTEN_PROGRAM="$<TARGET_FILE:sfc-listen>"
   SFC_DRACO_DECODER="${SFC_DRACO_DECODER_PROGRAM}")
-add_dependencies(test_interop_fastdds sfc_interop_fastdds_subscriber)
+add_dependencies(test_interop_fastdds sfc_interop_fastdds_subscriber sfc_interop_fastdds_publisher sfc-listen)
 gtest_discover_tests(test_interop_fastdds TEST_PREFIX "interop." PROPERTIES LABELS interop TIMEOUT 180)

@@ -10,6 +10,7 @@
 
 #include "sample_reports.hpp"
 #include "sfc/compress/draco_codec.hpp"
+#include "sfc/compress/parameter_quantization.hpp"
 #include "sfc/idl/types.hpp"
 
 namespace sfc::interop_test {
@@ -44,6 +45,34 @@ inline compress::TriangleMesh grid_mesh(std::uint32_t nx, std::uint32_t ny) {
   return mesh;
 }
 
+// Replaces a report's parts by `count` real superquadrics (boxes to cylinders along a muffler's
+// length, some tapered or bent), quantized as a brick does, so a station can draw them.
+inline void set_real_parts(idl::SuperquadricReport& r, std::size_t count) {
+  std::vector<compress::ParameterVector> values;
+  for (std::size_t p = 0; p < count; ++p) {
+    const double k = static_cast<double>(p);
+    //                    a1   a2           a3     e1         e2   phi  theta      psi  x            y    z     kx   ky  bend k      alpha
+    values.push_back({0.30, 0.10 + 0.02 * k, 0.08, 0.2 + 0.25 * k, 1.0, 0.1, 1.5707963, 0.0, -1.0 + 0.7 * k, 0.2, 0.35,
+                      0.1 * k, 0.0, 0.4 * (p % 2), 0.3});
+  }
+  const compress::QuantizedParameters q = compress::quantize(values);
+  r.quantization.origin = q.table.origin;
+  r.quantization.step = q.table.step;
+  for (std::size_t p = 0; p < r.parts.size() && p < count; ++p) r.parts[p].codes = q.codes[p];
+  r.parts.resize(std::min(r.parts.size(), count));
+}
+
+// About 2 MB of Draco points (the size a brick's large-samples config is sized for): hundreds of
+// RTPS fragments, more than a default socket receive buffer holds.
+inline idl::GeometryBlob large_blob() {
+  idl::GeometryBlob b = test::sample_blob(3);
+  b.kind = idl::GeometryKind::point_cloud;
+  b.vertex_count = 700000;
+  b.face_count = 0;
+  b.draco = compress::encode_points(box_points(b.vertex_count, 4), {.position_bits = 16});
+  return b;
+}
+
 struct SentSamples {
   // Reports in "operator"; `hidden` goes to "archive", which the Fast DDS reader does not read.
   std::vector<idl::SuperquadricReport> reports;
@@ -58,6 +87,7 @@ inline SentSamples sent_samples() {
   SentSamples s;
 
   idl::SuperquadricReport small = test::sample_report(1);
+  set_real_parts(small, 4);
   small.time_ns = -1'234'567'890'123LL;   // before the epoch: the sign must survive
   small.pass.speed_m_per_s = 0.1F;          // not exact in binary
   small.sensor_pose.orientation = {0.5, 0.5, -0.5, 0.5};
@@ -66,6 +96,7 @@ inline SentSamples sent_samples() {
   s.reports.push_back(small);
 
   idl::SuperquadricReport none = test::sample_report(2, 1);
+  set_real_parts(none, 1);
   none.unexplained_point_count = 0;         // no points: an empty sequence<octet>
   none.unexplained_points_draco.clear();
   none.pass = {"", "", 0, 0.0F};
@@ -74,6 +105,7 @@ inline SentSamples sent_samples() {
   // Another brick, long running: a sequence number double cannot hold, and 20,000 points (tens of
   // KB, several RTPS fragments).
   idl::SuperquadricReport large = test::sample_report(9'007'199'254'740'993ULL, 7, "ranger3d-02");
+  set_real_parts(large, 7);
   large.scan_id = 18'446'744'073'709'551'615ULL;
   large.unexplained_point_count = 20000;
   large.unexplained_points_draco = compress::encode_points(box_points(20000, 2), {.position_bits = 11});
@@ -110,6 +142,7 @@ inline SentSamples sent_samples() {
   cloud_blob.face_count = 0;
   cloud_blob.draco = compress::encode_points(box_points(60000, 3));
   s.blobs.push_back(cloud_blob);
+  s.blobs.push_back(large_blob());
   return s;
 }
 

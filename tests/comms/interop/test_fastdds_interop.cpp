@@ -178,7 +178,7 @@ TEST(InteropFastDds, FastDdsSubscriberDecodesEveryFieldCycloneWrites) {
   const interop_test::SentSamples sent = interop_test::sent_samples();
   std::cout << "Draco blobs sent: report points " << sent.reports[0].unexplained_points_draco.size() << " and "
             << sent.reports[2].unexplained_points_draco.size() << " bytes, mesh " << sent.blobs[0].draco.size()
-            << " bytes, cloud " << sent.blobs[1].draco.size() << " bytes\n";
+            << " bytes, clouds " << sent.blobs[1].draco.size() << " and " << sent.blobs[2].draco.size() << " bytes\n";
   test::TempDirectory dir("sfc-interop-fastdds");
 
   dds::Participant participant(test::loopback_participant());
@@ -275,7 +275,7 @@ TEST(InteropFastDds, FastDdsSubscriberDecodesEveryFieldCycloneWrites) {
   EXPECT_TRUE(want_reports.empty() && want_alarms.empty() && want_health.empty() && want_blobs.empty())
       << "missing: " << want_reports.size() << " reports, " << want_alarms.size() << " alarms, " << want_health.size()
       << " health samples, " << want_blobs.size() << " blobs";
-  EXPECT_EQ(blob_files, 4U);   // two reports with points, a mesh and a cloud
+  EXPECT_EQ(blob_files, 5U);   // two reports with points, a mesh and two clouds
 }
 
 // The other order: Fast DDS joins first (it takes the lowest free participant index, Cyclone the
