@@ -76,3 +76,17 @@ target_compile_definitions(test_interop_fastdds PRIVATE
   SFC_DRACO_DECODER="${SFC_DRACO_DECODER_PROGRAM}")
 add_dependencies(test_interop_fastdds sfc_interop_fastdds_subscriber sfc_interop_fastdds_publisher sfc-listen)
 gtest_discover_tests(test_interop_fastdds TEST_PREFIX "interop." PROPERTIES LABELS interop TIMEOUT 180)
+
+# DDS Security across vendors, in its own executable: Cyclone 0.10 takes one security
+# configuration per domain per process, and these participants are secure.
+add_executable(test_interop_fastdds_security test_fastdds_security_interop.cpp)
+target_link_libraries(test_interop_fastdds_security PRIVATE sfc::dds nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(test_interop_fastdds_security PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/../idl/support ${CMAKE_CURRENT_SOURCE_DIR}/../security)
+target_compile_definitions(test_interop_fastdds_security PRIVATE
+  SFC_DDS_LOOPBACK_CONFIG="${PROJECT_SOURCE_DIR}/configs/dds/loopback.xml"
+  SFC_INTEROP_FASTDDS_PROFILE="${CMAKE_CURRENT_SOURCE_DIR}/fastdds-loopback.xml"
+  SFC_INTEROP_SUBSCRIBER="$<TARGET_FILE:sfc_interop_fastdds_subscriber>"
+  SFC_TEST_PKI_SCRIPT="${PROJECT_SOURCE_DIR}/tests/comms/security/make_test_pki.sh")
+add_dependencies(test_interop_fastdds_security sfc_interop_fastdds_subscriber)
+gtest_discover_tests(test_interop_fastdds_security TEST_PREFIX "interop." PROPERTIES LABELS interop TIMEOUT 180)

@@ -4,6 +4,8 @@
 //
 //   sfc_interop_fastdds_subscriber --domain 7 --profile fastdds-loopback.xml --partition operator
 //                                  --count 5 --timeout 30 --out /tmp/blobs
+//                                  [--identity-ca PEM --identity-cert PEM --private-key PEM
+//                                   --permissions-ca PEM --governance P7S --permissions P7S]
 //
 // Joins the domain with the participant profile of the XML file (see fastdds-loopback.xml: how a
 // Fast DDS participant finds Cyclone peers on 127.0.0.1 without multicast), subscribes to the four
@@ -11,7 +13,8 @@
 // transient-local, keep-last 16 per brick), and prints each sample as one JSON line on stdout
 // (sample_json.hpp). With --out, every Draco blob is also written as <brick>-<topic>-<seq>.drc and
 // its JSON names the file. Exits 0 after --count samples, 1 when --timeout passes first
-// ("timeout after S s: received k of N samples"), 2 on a usage or setup error.
+// ("timeout after S s: received k of N samples"), 2 on a usage or setup error. The six security files
+// (all or none) turn on Fast DDS's builtin authentication, access control and encryption.
 #include <CLI/CLI.hpp>
 
 #include <cctype>
@@ -153,7 +156,25 @@ struct Options {
   int timeout_s = 30;
   std::string out_dir;
   int history_depth = 16;
+  // DDS Security (all six or none): the files of docs/comms.md, as Fast DDS's builtin plugins take them.
+  std::string identity_ca, identity_certificate, private_key, permissions_ca, governance, permissions;
+  bool secure() const { return !identity_ca.empty(); }
 };
+
+// Fast DDS takes DDS Security as participant properties naming its builtin plugins and file: URIs.
+void add_security(fdds::DomainParticipantQos& qos, const Options& o) {
+  auto& props = qos.properties().properties();
+  auto file = [](const std::string& path) { return "file://" + std::filesystem::absolute(path).string(); };
+  props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file(o.identity_ca));
+  props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(o.identity_certificate));
+  props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(o.private_key));
+  props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(o.permissions_ca));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file(o.governance));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file(o.permissions));
+  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
 
 // One topic's topic, listener and reader; the participant owns and deletes the entities.
 template <class PubSubType>
@@ -186,21 +207,22 @@ int run(const Options& options) {
     std::filesystem::create_directories(*out_dir);
   }
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipant* participant = nullptr;
+  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   if (!options.profile_file.empty()) {
     if (!std::filesystem::exists(options.profile_file)) {
       std::cerr << "sfc_interop_fastdds_subscriber: --profile " << options.profile_file << ": no such file\n";
       return 2;
     }
-    if (factory->load_XML_profiles_file(options.profile_file) != ReturnCode_t::RETCODE_OK) {
+    if (factory->load_XML_profiles_file(options.profile_file) != ReturnCode_t::RETCODE_OK ||
+        factory->get_participant_qos_from_profile(options.profile_name, qos) != ReturnCode_t::RETCODE_OK) {
       std::cerr << "sfc_interop_fastdds_subscriber: --profile " << options.profile_file
-                << ": Fast DDS could not load it (its log above says why)\n";
+                << ": Fast DDS could not load it or its profile '" << options.profile_name
+                << "' (its log above says why)\n";
       return 2;
     }
-    participant = factory->create_participant_with_profile(options.domain, options.profile_name);
-  } else {
-    participant = factory->create_participant(options.domain, fdds::PARTICIPANT_QOS_DEFAULT);
   }
+  if (options.secure()) add_security(qos, options);
+  fdds::DomainParticipant* participant = factory->create_participant(options.domain, qos);
   if (participant == nullptr) {
     std::cerr << "sfc_interop_fastdds_subscriber: cannot create a participant on domain " << options.domain
               << (options.profile_file.empty() ? "" : " with profile '" + options.profile_name + "' of " +
@@ -262,8 +284,22 @@ int main(int argc, char** argv) {
   app.add_option("--history", options.history_depth, "KEEP_LAST depth per brick")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  auto* security = app.add_option_group("DDS Security", "all six files, or none");
+  security->add_option("--identity-ca", options.identity_ca, "PEM certificate of the identity CA")->check(CLI::ExistingFile);
+  security->add_option("--identity-cert", options.identity_certificate, "this station's PEM identity certificate")
+      ->check(CLI::ExistingFile);
+  security->add_option("--private-key", options.private_key, "the PEM private key of --identity-cert")
+      ->check(CLI::ExistingFile);
+  security->add_option("--permissions-ca", options.permissions_ca, "PEM certificate of the permissions CA")
+      ->check(CLI::ExistingFile);
+  security->add_option("--governance", options.governance, "S/MIME-signed governance document")
+      ->check(CLI::ExistingFile);
+  security->add_option("--permissions", options.permissions, "S/MIME-signed permissions document")
+      ->check(CLI::ExistingFile);
   try {
     app.parse(argc, argv);
+    const std::size_t given = security->count_all();
+    if (given != 0 && given != 6) throw CLI::ValidationError("DDS Security", "give all six files or none");
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }

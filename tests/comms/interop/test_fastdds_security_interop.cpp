@@ -1,0 +1,118 @@
+// DDS Security across vendors: a brick with Cyclone's security plugins (identity, permissions and
+// governance from the test PKI of tests/comms/security) publishes reports; a Fast DDS station holding
+// the operator's identity and grant authenticates, is allowed to read and decrypts them, while a
+// Fast DDS station without security, started at the same time, receives nothing.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <csignal>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "dds_test_environment.hpp"
+#include "pki_fixture.hpp"
+#include "received_json.hpp"
+#include "sample_reports.hpp"
+#include "sfc/dds/endpoint.hpp"
+
+extern char** environ;
+
+using namespace sfc;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct Station {
+  pid_t pid = 0;
+  std::filesystem::path out;
+  std::filesystem::path err;
+};
+
+Station start_station(std::vector<std::string> args, const std::filesystem::path& dir, const std::string& name) {
+  Station s{0, dir / (name + ".out"), dir / (name + ".err")};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, s.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, s.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> argv{const_cast<char*>(SFC_INTEROP_SUBSCRIBER)};
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const int rc = posix_spawn(&s.pid, SFC_INTEROP_SUBSCRIBER, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error(std::string("cannot start ") + SFC_INTEROP_SUBSCRIBER + ": " + std::strerror(rc));
+  return s;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+int wait_exit(const Station& s) {
+  int status = 0;
+  waitpid(s.pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::string> station_args(dds_domainid_t domain, const std::string& count, const std::string& timeout) {
+  return {"--domain", std::to_string(domain), "--profile", SFC_INTEROP_FASTDDS_PROFILE, "--partition", "operator",
+          "--count", count, "--timeout", timeout};
+}
+
+}  // namespace
+
+TEST(InteropFastDdsSecurity, AuthenticatedFastDdsStationDecryptsWhatASecureCycloneBrickSends) {
+  const std::filesystem::path& pki = test::test_pki();
+  test::TempDirectory dir("sfc-interop-security");
+  auto options = test::loopback_participant();
+  options.security = test::test_identity(pki, "brick");
+  dds::Participant participant(options);
+  dds::Topic<idl::SuperquadricReport> topic(participant);
+  dds::Writer<idl::SuperquadricReport> writer(participant, topic, {"operator"});
+
+  constexpr int kReports = 3;
+  auto secure_args = station_args(participant.domain_id(), std::to_string(kReports), "60");
+  const dds::SecurityOptions op = test::test_identity(pki, "operator");
+  for (const auto& [flag, file] : {std::pair{"--identity-ca", op.identity_ca},
+                                   {"--identity-cert", op.identity_certificate},
+                                   {"--private-key", op.private_key},
+                                   {"--permissions-ca", op.permissions_ca},
+                                   {"--governance", op.governance},
+                                   {"--permissions", op.permissions}}) {
+    secure_args.emplace_back(flag);
+    secure_args.push_back(file);
+  }
+  const Station secure = start_station(secure_args, dir.path(), "secure");
+  // Without security: it may discover nothing of the brick, and must receive nothing.
+  const Station plain = start_station(station_args(participant.domain_id(), "1", "15"), dir.path(), "plain");
+
+  const bool matched = writer.wait_for_readers(1, 30s);
+  if (!matched) kill(secure.pid, SIGTERM);
+  ASSERT_TRUE(matched) << "the authenticated Fast DDS station was not matched within 30 s; its stderr:\n"
+                       << read_file(secure.err);
+  std::this_thread::sleep_for(1s);   // time for the other station to be matched, were it allowed
+  EXPECT_EQ(writer.matched_readers(), 1U) << "the station without security was matched";
+  std::vector<idl::SuperquadricReport> sent;
+  for (int i = 1; i <= kReports; ++i) sent.push_back(test::sample_report(static_cast<std::uint64_t>(i)));
+  for (const auto& r : sent) writer.write(r);
+  EXPECT_TRUE(writer.wait_for_acks(30s));
+
+  ASSERT_EQ(wait_exit(secure), 0) << read_file(secure.err);
+  std::istringstream lines(read_file(secure.out));
+  std::size_t i = 0;
+  for (std::string line; std::getline(lines, line); ++i) {
+    ASSERT_LT(i, sent.size()) << "more reports than were sent: " << line.substr(0, 300);
+    EXPECT_TRUE(interop_test::report_from_json(nlohmann::json::parse(line)) == sent[i]) << "report " << i + 1;
+  }
+  EXPECT_EQ(i, sent.size());
+
+  EXPECT_EQ(wait_exit(plain), 1) << "the station without security did not time out:\n" << read_file(plain.err);
+  EXPECT_EQ(read_file(plain.out), "") << "the station without security received samples";
+  EXPECT_NE(read_file(plain.err).find("received 0 of 1"), std::string::npos) << read_file(plain.err);
+}
