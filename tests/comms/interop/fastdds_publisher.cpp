@@ -182,9 +182,14 @@ int run(const Options& options) {
       return 2;
     }
   }
-  fdds::DomainParticipant* participant =
-      options.profile_file.empty() ? factory->create_participant(options.domain, fdds::PARTICIPANT_QOS_DEFAULT)
-                                   : factory->create_participant_with_profile(options.domain, options.profile_name);
+  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
+  if (!options.profile_file.empty() &&
+      factory->get_participant_qos_from_profile(options.profile_name, qos) != ReturnCode_t::RETCODE_OK) {
+    std::cerr << "sfc_interop_fastdds_publisher: --profile " << options.profile_file << " has no participant profile '"
+              << options.profile_name << "'\n";
+    return 2;
+  }
+  fdds::DomainParticipant* participant = factory->create_participant(options.domain, qos);
   if (participant == nullptr) {
     std::cerr << "sfc_interop_fastdds_publisher: cannot create a participant on domain " << options.domain << "\n";
     return 2;

@@ -40,11 +40,13 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "fastdds_security.hpp"
 #include "sample_json.hpp"
 #include "sfc_reportPubSubTypes.h"
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
+using sfc::interop::SecurityFiles;
 
 namespace {
 
@@ -156,25 +158,9 @@ struct Options {
   int timeout_s = 30;
   std::string out_dir;
   int history_depth = 16;
-  // DDS Security (all six or none): the files of docs/comms.md, as Fast DDS's builtin plugins take them.
-  std::string identity_ca, identity_certificate, private_key, permissions_ca, governance, permissions;
-  bool secure() const { return !identity_ca.empty(); }
+  SecurityFiles security;
 };
 
-// Fast DDS takes DDS Security as participant properties naming its builtin plugins and file: URIs.
-void add_security(fdds::DomainParticipantQos& qos, const Options& o) {
-  auto& props = qos.properties().properties();
-  auto file = [](const std::string& path) { return "file://" + std::filesystem::absolute(path).string(); };
-  props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
-  props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file(o.identity_ca));
-  props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(o.identity_certificate));
-  props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(o.private_key));
-  props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(o.permissions_ca));
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file(o.governance));
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file(o.permissions));
-  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
-}
 
 // One topic's topic, listener and reader; the participant owns and deletes the entities.
 template <class PubSubType>
@@ -221,7 +207,7 @@ int run(const Options& options) {
       return 2;
     }
   }
-  if (options.secure()) add_security(qos, options);
+  if (options.security.enabled()) options.security.apply(qos);
   fdds::DomainParticipant* participant = factory->create_participant(options.domain, qos);
   if (participant == nullptr) {
     std::cerr << "sfc_interop_fastdds_subscriber: cannot create a participant on domain " << options.domain
@@ -284,22 +270,10 @@ int main(int argc, char** argv) {
   app.add_option("--history", options.history_depth, "KEEP_LAST depth per brick")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  auto* security = app.add_option_group("DDS Security", "all six files, or none");
-  security->add_option("--identity-ca", options.identity_ca, "PEM certificate of the identity CA")->check(CLI::ExistingFile);
-  security->add_option("--identity-cert", options.identity_certificate, "this station's PEM identity certificate")
-      ->check(CLI::ExistingFile);
-  security->add_option("--private-key", options.private_key, "the PEM private key of --identity-cert")
-      ->check(CLI::ExistingFile);
-  security->add_option("--permissions-ca", options.permissions_ca, "PEM certificate of the permissions CA")
-      ->check(CLI::ExistingFile);
-  security->add_option("--governance", options.governance, "S/MIME-signed governance document")
-      ->check(CLI::ExistingFile);
-  security->add_option("--permissions", options.permissions, "S/MIME-signed permissions document")
-      ->check(CLI::ExistingFile);
+  CLI::Option_group* security = options.security.add_options(app);
   try {
     app.parse(argc, argv);
-    const std::size_t given = security->count_all();
-    if (given != 0 && given != 6) throw CLI::ValidationError("DDS Security", "give all six files or none");
+    SecurityFiles::check(security);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }

@@ -1,7 +1,8 @@
-// DDS Security across vendors: a brick with Cyclone's security plugins (identity, permissions and
-// governance from the test PKI of tests/comms/security) publishes reports; a Fast DDS station holding
-// the operator's identity and grant authenticates, is allowed to read and decrypts them, while a
-// Fast DDS station without security, started at the same time, receives nothing.
+// DDS Security across vendors, with the test PKI of tests/comms/security: a brick with Cyclone's
+// security plugins publishes reports, a Fast DDS station holding the operator's identity and grant
+// authenticates, is allowed to read and decrypts them, and a Fast DDS station without security,
+// started at the same time, receives nothing. (A secure Fast DDS 2.9 *brick* cannot reach a secure
+// Cyclone 0.10 reader: docs/comms.md, "What was verified".)
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -34,19 +35,36 @@ struct Station {
   std::filesystem::path err;
 };
 
-Station start_station(std::vector<std::string> args, const std::filesystem::path& dir, const std::string& name) {
+Station start(const char* program, std::vector<std::string> args, const std::filesystem::path& dir,
+              const std::string& name) {
   Station s{0, dir / (name + ".out"), dir / (name + ".err")};
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, s.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, s.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv{const_cast<char*>(SFC_INTEROP_SUBSCRIBER)};
+  std::vector<char*> argv{const_cast<char*>(program)};
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const int rc = posix_spawn(&s.pid, SFC_INTEROP_SUBSCRIBER, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&s.pid, program, &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error(std::string("cannot start ") + SFC_INTEROP_SUBSCRIBER + ": " + std::strerror(rc));
+  if (rc != 0) throw std::runtime_error(std::string("cannot start ") + program + ": " + std::strerror(rc));
   return s;
+}
+
+// `args` followed by the six security flags of `who`'s files.
+std::vector<std::string> with_identity(std::vector<std::string> args, const std::filesystem::path& pki,
+                                       const std::string& who) {
+  const dds::SecurityOptions id = test::test_identity(pki, who);
+  for (const auto& [flag, file] : {std::pair{"--identity-ca", id.identity_ca},
+                                   {"--identity-cert", id.identity_certificate},
+                                   {"--private-key", id.private_key},
+                                   {"--permissions-ca", id.permissions_ca},
+                                   {"--governance", id.governance},
+                                   {"--permissions", id.permissions}}) {
+    args.emplace_back(flag);
+    args.push_back(file);
+  }
+  return args;
 }
 
 std::string read_file(const std::filesystem::path& path) {
@@ -77,20 +95,13 @@ TEST(InteropFastDdsSecurity, AuthenticatedFastDdsStationDecryptsWhatASecureCyclo
   dds::Writer<idl::SuperquadricReport> writer(participant, topic, {"operator"});
 
   constexpr int kReports = 3;
-  auto secure_args = station_args(participant.domain_id(), std::to_string(kReports), "60");
-  const dds::SecurityOptions op = test::test_identity(pki, "operator");
-  for (const auto& [flag, file] : {std::pair{"--identity-ca", op.identity_ca},
-                                   {"--identity-cert", op.identity_certificate},
-                                   {"--private-key", op.private_key},
-                                   {"--permissions-ca", op.permissions_ca},
-                                   {"--governance", op.governance},
-                                   {"--permissions", op.permissions}}) {
-    secure_args.emplace_back(flag);
-    secure_args.push_back(file);
-  }
-  const Station secure = start_station(secure_args, dir.path(), "secure");
+  const Station secure = start(SFC_INTEROP_SUBSCRIBER,
+                               with_identity(station_args(participant.domain_id(), std::to_string(kReports), "60"),
+                                             pki, "operator"),
+                               dir.path(), "secure");
   // Without security: it may discover nothing of the brick, and must receive nothing.
-  const Station plain = start_station(station_args(participant.domain_id(), "1", "15"), dir.path(), "plain");
+  const Station plain =
+      start(SFC_INTEROP_SUBSCRIBER, station_args(participant.domain_id(), "1", "15"), dir.path(), "plain");
 
   const bool matched = writer.wait_for_readers(1, 30s);
   if (!matched) kill(secure.pid, SIGTERM);
@@ -116,3 +127,4 @@ TEST(InteropFastDdsSecurity, AuthenticatedFastDdsStationDecryptsWhatASecureCyclo
   EXPECT_EQ(read_file(plain.out), "") << "the station without security received samples";
   EXPECT_NE(read_file(plain.err).find("received 0 of 1"), std::string::npos) << read_file(plain.err);
 }
+
