@@ -1,6 +1,7 @@
 # sfc_dds: a small C++ layer over the Cyclone DDS C API for the report topics: participant (with a
-# Cyclone XML config file), typed topics, writers per set of partitions, readers, reliable +
-# transient-local QoS, and DdsError carrying the failing call and dds_strretcode's text.
+# Cyclone XML config file), typed topics, writers per set of partitions, readers, waitsets over
+# several readers, reliable + transient-local QoS, and DdsError carrying the failing call and
+# dds_strretcode's text.
 find_package(CycloneDDS REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)   # to check an identity's key against its certificate
 
@@ -9,6 +10,7 @@ add_library(sfc_dds
   src/participant.cpp
   src/qos.cpp
   src/endpoint.cpp
+  src/waitset.cpp
   src/security.cpp)
 add_library(sfc::dds ALIAS sfc_dds)
 target_link_libraries(sfc_dds PUBLIC sfc::idl CycloneDDS::ddsc PRIVATE OpenSSL::Crypto)

@@ -22,9 +22,15 @@ dds_sequence_octet borrow(const std::vector<std::uint8_t>& bytes) {
 
 std::string copy(const char* s) { return s != nullptr ? std::string(s) : std::string(); }
 
-std::vector<std::uint8_t> copy(const dds_sequence_octet& seq) {
-  if (seq._length == 0 || seq._buffer == nullptr) return {};
-  return {seq._buffer, seq._buffer + seq._length};
+// Copies into existing storage: assign() keeps the capacity a reused value already has.
+void copy_into(const char* s, std::string& into) {
+  if (s != nullptr) into.assign(s);
+  else into.clear();
+}
+
+void copy_into(const dds_sequence_octet& seq, std::vector<std::uint8_t>& into) {
+  if (seq._length == 0 || seq._buffer == nullptr) into.clear();
+  else into.assign(seq._buffer, seq._buffer + seq._length);
 }
 
 sfc_report_Pose to_wire(const Pose& p) {
@@ -51,12 +57,16 @@ std::int64_t raw_enum(const CEnum& field) {
   return raw;
 }
 
+std::string describe(const char* brick_id, std::uint64_t seq);
+
+// The sample is named (brick_id, sequence number) only when the value is out of range: this runs
+// on every received sample.
 template <class Enum>
 Enum checked_enum(std::int64_t raw, std::int64_t max, const char* type_name, const char* field,
-                  const std::string& where) {
+                  const char* brick_id, std::uint64_t seq) {
   if (raw < 0 || raw > max) {
     std::ostringstream msg;
-    msg << type_name << " " << where << ": " << field << " = " << raw
+    msg << type_name << " " << describe(brick_id, seq) << ": " << field << " = " << raw
         << ". Violated constraint: 0 <= " << field << " <= " << max;
     throw MalformedSample(msg.str());
   }
@@ -69,8 +79,8 @@ std::string describe(const char* brick_id, std::uint64_t seq) {
 
 }  // namespace
 
-WireSample<SuperquadricReport>::WireSample(const SuperquadricReport& v) {
-  parts_.resize(v.parts.size());
+const sfc_report_SuperquadricReport* WireSample<SuperquadricReport>::assign(const SuperquadricReport& v) {
+  parts_.resize(v.parts.size());   // keeps its capacity from earlier samples
   for (std::size_t i = 0; i < v.parts.size(); ++i) {
     const auto& p = v.parts[i];
     auto& w = parts_[i];
@@ -96,9 +106,10 @@ WireSample<SuperquadricReport>::WireSample(const SuperquadricReport& v) {
   wire_.parts._release = false;
   wire_.unexplained_point_count = v.unexplained_point_count;
   wire_.unexplained_points_draco = borrow(v.unexplained_points_draco);
+  return &wire_;
 }
 
-WireSample<Alarm>::WireSample(const Alarm& v) {
+const sfc_report_Alarm* WireSample<Alarm>::assign(const Alarm& v) {
   wire_.brick_id = borrow(v.brick_id);
   wire_.sequence_number = v.sequence_number;
   wire_.time_ns = v.time_ns;
@@ -108,9 +119,10 @@ WireSample<Alarm>::WireSample(const Alarm& v) {
   wire_.unit = borrow(v.unit);
   wire_.location = to_wire(v.location);
   wire_.message = borrow(v.message);
+  return &wire_;
 }
 
-WireSample<BrickHealth>::WireSample(const BrickHealth& v) {
+const sfc_report_BrickHealth* WireSample<BrickHealth>::assign(const BrickHealth& v) {
   modules_.resize(v.modules.size());
   for (std::size_t i = 0; i < v.modules.size(); ++i) {
     const auto& m = v.modules[i];
@@ -131,9 +143,10 @@ WireSample<BrickHealth>::WireSample(const BrickHealth& v) {
   wire_.modules._length = wire_.modules._maximum = static_cast<std::uint32_t>(modules_.size());
   wire_.modules._buffer = modules_.data();
   wire_.modules._release = false;
+  return &wire_;
 }
 
-WireSample<GeometryBlob>::WireSample(const GeometryBlob& v) {
+const sfc_report_GeometryBlob* WireSample<GeometryBlob>::assign(const GeometryBlob& v) {
   wire_.brick_id = borrow(v.brick_id);
   wire_.sequence_number = v.sequence_number;
   wire_.scan_id = v.scan_id;
@@ -142,9 +155,10 @@ WireSample<GeometryBlob>::WireSample(const GeometryBlob& v) {
   wire_.vertex_count = v.vertex_count;
   wire_.face_count = v.face_count;
   wire_.draco = borrow(v.draco);
+  return &wire_;
 }
 
-SuperquadricReport from_wire(const sfc_report_SuperquadricReport& w) {
+void from_wire(const sfc_report_SuperquadricReport& w, SuperquadricReport& v) {
   if (w.part_count != w.parts._length) {
     std::ostringstream msg;
     msg << "SuperquadricReport " << describe(w.brick_id, w.sequence_number) << ": part_count = "
@@ -152,13 +166,12 @@ SuperquadricReport from_wire(const sfc_report_SuperquadricReport& w) {
         << " parts. Violated constraint: part_count == length(parts)";
     throw MalformedSample(msg.str());
   }
-  SuperquadricReport v;
-  v.brick_id = copy(w.brick_id);
+  copy_into(w.brick_id, v.brick_id);
   v.sequence_number = w.sequence_number;
   v.scan_id = w.scan_id;
   v.time_ns = w.time_ns;
-  v.pass.vehicle_id = copy(w.pass.vehicle_id);
-  v.pass.pass_id = copy(w.pass.pass_id);
+  copy_into(w.pass.vehicle_id, v.pass.vehicle_id);
+  copy_into(w.pass.pass_id, v.pass.pass_id);
   v.pass.pass_index = w.pass.pass_index;
   v.pass.speed_m_per_s = w.pass.speed_m_per_s;
   v.sensor_pose = from_wire_pose(w.sensor_pose);
@@ -174,64 +187,83 @@ SuperquadricReport from_wire(const sfc_report_SuperquadricReport& w) {
     p.point_count = wp.point_count;
   }
   v.unexplained_point_count = w.unexplained_point_count;
-  v.unexplained_points_draco = copy(w.unexplained_points_draco);
+  copy_into(w.unexplained_points_draco, v.unexplained_points_draco);
   validate(v);
-  return v;
 }
 
-Alarm from_wire(const sfc_report_Alarm& w) {
-  Alarm v;
-  v.brick_id = copy(w.brick_id);
+void from_wire(const sfc_report_Alarm& w, Alarm& v) {
+  copy_into(w.brick_id, v.brick_id);
   v.sequence_number = w.sequence_number;
   v.time_ns = w.time_ns;
-  v.kind = copy(w.kind);
-  v.level = checked_enum<AlarmLevel>(raw_enum(w.level), 3, "Alarm", "level",
-                                     describe(w.brick_id, w.sequence_number));
+  copy_into(w.kind, v.kind);
+  v.level = checked_enum<AlarmLevel>(raw_enum(w.level), 3, "Alarm", "level", w.brick_id, w.sequence_number);
   v.value = w.value;
-  v.unit = copy(w.unit);
+  copy_into(w.unit, v.unit);
   v.location = from_wire_pose(w.location);
-  v.message = copy(w.message);
+  copy_into(w.message, v.message);
   validate(v);
-  return v;
 }
 
-BrickHealth from_wire(const sfc_report_BrickHealth& w) {
-  BrickHealth v;
-  v.brick_id = copy(w.brick_id);
+void from_wire(const sfc_report_BrickHealth& w, BrickHealth& v) {
+  copy_into(w.brick_id, v.brick_id);
   v.sequence_number = w.sequence_number;
   v.time_ns = w.time_ns;
   v.modules.resize(w.modules._length);
   for (std::uint32_t i = 0; i < w.modules._length; ++i) {
     const auto& wm = w.modules._buffer[i];
     auto& m = v.modules[i];
-    m.name = copy(wm.name);
-    const std::string field = "modules[" + std::to_string(i) + "].state";
-    m.state = checked_enum<ModuleState>(raw_enum(wm.state), 5, "BrickHealth",
-                                        field.c_str(), describe(w.brick_id, w.sequence_number));
+    copy_into(wm.name, m.name);
+    const std::int64_t state = raw_enum(wm.state);
+    if (state < 0 || state > 5) {   // the indexed field name is spelt out only for the error
+      const std::string field = "modules[" + std::to_string(i) + "].state";
+      checked_enum<ModuleState>(state, 5, "BrickHealth", field.c_str(), w.brick_id, w.sequence_number);
+    }
+    m.state = static_cast<ModuleState>(state);
     m.frames_in = wm.frames_in;
     m.frames_out = wm.frames_out;
     m.drops = wm.drops;
     m.errors = wm.errors;
     m.restarts = wm.restarts;
     m.latency_ms = wm.latency_ms;
-    m.last_error = copy(wm.last_error);
+    copy_into(wm.last_error, m.last_error);
   }
   validate(v);
+}
+
+void from_wire(const sfc_report_GeometryBlob& w, GeometryBlob& v) {
+  copy_into(w.brick_id, v.brick_id);
+  v.sequence_number = w.sequence_number;
+  v.scan_id = w.scan_id;
+  v.time_ns = w.time_ns;
+  v.kind = checked_enum<GeometryKind>(raw_enum(w.kind), 1, "GeometryBlob", "kind", w.brick_id,
+                                      w.sequence_number);
+  v.vertex_count = w.vertex_count;
+  v.face_count = w.face_count;
+  copy_into(w.draco, v.draco);
+  validate(v);
+}
+
+SuperquadricReport from_wire(const sfc_report_SuperquadricReport& w) {
+  SuperquadricReport v;
+  from_wire(w, v);
+  return v;
+}
+
+Alarm from_wire(const sfc_report_Alarm& w) {
+  Alarm v;
+  from_wire(w, v);
+  return v;
+}
+
+BrickHealth from_wire(const sfc_report_BrickHealth& w) {
+  BrickHealth v;
+  from_wire(w, v);
   return v;
 }
 
 GeometryBlob from_wire(const sfc_report_GeometryBlob& w) {
   GeometryBlob v;
-  v.brick_id = copy(w.brick_id);
-  v.sequence_number = w.sequence_number;
-  v.scan_id = w.scan_id;
-  v.time_ns = w.time_ns;
-  v.kind = checked_enum<GeometryKind>(raw_enum(w.kind), 1, "GeometryBlob", "kind",
-                                      describe(w.brick_id, w.sequence_number));
-  v.vertex_count = w.vertex_count;
-  v.face_count = w.face_count;
-  v.draco = copy(w.draco);
-  validate(v);
+  from_wire(w, v);
   return v;
 }
 

@@ -12,5 +12,6 @@ target_compile_definitions(bench_comms_dds PRIVATE
 # Smoke runs with tiny sizes so the benchmarks keep working; the figures come from full runs.
 add_test(NAME compress.bench_report_size_smoke COMMAND bench_comms_report_size --vertices 2000)
 add_test(NAME dds.bench_dds_smoke COMMAND bench_comms_dds --samples 20 --blobs 10 --no-ddsperf)
+add_test(NAME dds.bench_dds_raw_smoke COMMAND bench_comms_dds --raw --samples 20 --blobs 10 --no-ddsperf)
 set_tests_properties(compress.bench_report_size_smoke PROPERTIES LABELS compress TIMEOUT 60)
-set_tests_properties(dds.bench_dds_smoke PROPERTIES LABELS dds TIMEOUT 60)
+set_tests_properties(dds.bench_dds_smoke dds.bench_dds_raw_smoke PROPERTIES LABELS dds TIMEOUT 60)

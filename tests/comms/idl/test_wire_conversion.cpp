@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <vector>
+
 #include "sample_reports.hpp"
 #include "sfc/idl/c_conversion.hpp"
 
@@ -57,4 +60,45 @@ TEST(IdlWireConversion, TopicNamesAreDistinctAndTypeNamesComeFromTheIdl) {
   EXPECT_STREQ(idl::TopicTraits<idl::SuperquadricReport>::descriptor()->m_typename, "sfc::report::SuperquadricReport");
   EXPECT_STREQ(idl::TopicTraits<idl::Alarm>::descriptor()->m_typename, "sfc::report::Alarm");
   EXPECT_STRNE(idl::TopicTraits<idl::Alarm>::topic_name, idl::TopicTraits<idl::BrickHealth>::topic_name);
+}
+
+TEST(IdlWireConversion, ReusedWireSampleAndValueCarryOnlyTheLatestSample) {
+  idl::WireSample<idl::SuperquadricReport> wire;
+  idl::SuperquadricReport back;
+  const auto big = test::sample_report(1, 5);
+  idl::from_wire(*wire.assign(big), back);
+  EXPECT_EQ(back, big);
+  auto small = test::sample_report(2, 1, "b");
+  small.unexplained_point_count = 0;
+  small.unexplained_points_draco.clear();
+  const auto* w = wire.assign(small);
+  EXPECT_EQ(w->parts._length, 1U);
+  EXPECT_EQ(w->part_count, 1U);
+  idl::from_wire(*w, back);
+  EXPECT_EQ(back, small);
+
+  idl::BrickHealth health_back;
+  idl::WireSample<idl::BrickHealth> health_wire;
+  idl::from_wire(*health_wire.assign(test::sample_health(3)), health_back);
+  idl::BrickHealth one = test::sample_health(4);
+  one.modules.resize(1);
+  idl::from_wire(*health_wire.assign(one), health_back);
+  EXPECT_EQ(health_back, one);
+}
+
+TEST(IdlWireConversion, UnknownModuleStateIsRejectedWithItsIndex) {
+  const auto health = test::sample_health(5);   // the wire struct borrows its strings
+  const idl::WireSample<idl::BrickHealth> wire(health);
+  sfc_report_BrickHealth bad = *wire.get();
+  std::vector<sfc_report_ModuleHealth> modules(bad.modules._buffer, bad.modules._buffer + bad.modules._length);
+  const std::int32_t raw = -2;   // any 32-bit value may arrive; it is read as such, not as the enum
+  std::memcpy(&modules[1].state, &raw, sizeof raw);
+  bad.modules._buffer = modules.data();
+  try {
+    idl::from_wire(bad);
+    FAIL();
+  } catch (const idl::MalformedSample& e) {
+    EXPECT_STREQ(e.what(), "BrickHealth 'ranger3d-01' #5: modules[1].state = -2. Violated constraint: "
+                           "0 <= modules[1].state <= 5");
+  }
 }

@@ -14,15 +14,28 @@
 //   sfc::dds::Reader<sfc::idl::SuperquadricReport> reader(participant, topic, {"*"});
 //   if (reader.wait(std::chrono::seconds(1)))
 //     for (auto& s : reader.take()) if (s.value) print(*s.value); else log(s.error);
+//
+// In steady state our side of write() and take(out) allocates nothing per sample (Cyclone's own
+// serialized samples aside): write() lays the value out as the C struct borrowing its strings and
+// buffers (a per-thread WireSample keeps the parts' array); take() gets Cyclone's received
+// serialized samples (dds_takecdr, no copy), deserializes each into one C struct the Reader keeps
+// (Cyclone reuses its strings and sequences) and copies that into the caller's values, and
+// take(out) reuses out's values and their storage. The caller's thread does the wait and the take:
+// no thread of ours sits between Cyclone's receive thread and the caller.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstring>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <dds/dds.h>
+#include <dds/ddsi/ddsi_serdata.h>
 
 #include "sfc/dds/dds_error.hpp"
 #include "sfc/dds/participant.hpp"
@@ -82,8 +95,9 @@ class Writer {
   // timed out on a full history).
   void write(const T& value) {
     idl::validate(value);
-    const idl::WireSample<T> wire(value);
-    detail::write(handle_, wire.get(), subject_);
+    // One per thread and type, reused: its borrowed pointers are only read during this write.
+    thread_local idl::WireSample<T> wire;
+    detail::write(handle_, wire.assign(value), subject_);
   }
   // Writes a wire struct as is, without validation: for tests and for forwarding foreign samples.
   void write_wire(const typename Traits::wire_type& wire) { detail::write(handle_, &wire, subject_); }
@@ -133,28 +147,36 @@ class Reader {
   bool wait(std::chrono::milliseconds timeout) { return detail::wait_for_data(waitset_, timeout, subject_); }
 
   std::vector<TakenSample<T>> take(std::size_t max_samples = 64) {
-    std::vector<void*> buffers(max_samples, nullptr);
-    std::vector<dds_sample_info_t> infos(max_samples);
-    const dds_return_t n = check(dds_take(handle_, buffers.data(), infos.data(), max_samples,
-                                          static_cast<uint32_t>(max_samples)),
-                                 "dds_take", subject_);
-    const std::int64_t now = dds_time();
     std::vector<TakenSample<T>> out;
-    out.reserve(static_cast<std::size_t>(n));
-    for (dds_return_t i = 0; i < n; ++i) {
-      if (!infos[i].valid_data) continue;   // disposal / unregistration notices carry no report
-      TakenSample<T> sample;
-      sample.source_time_ns = infos[i].source_timestamp;
-      sample.receive_time_ns = now;
-      try {
-        sample.value = idl::from_wire(*static_cast<const typename Traits::wire_type*>(buffers[i]));
-      } catch (const idl::MalformedSample& e) {
-        sample.error = e.what();
-      }
-      out.push_back(std::move(sample));
-    }
-    if (n > 0) dds_return_loan(handle_, buffers.data(), n);
+    take(out, max_samples);
     return out;
+  }
+
+  // Takes up to `max_samples` into `out` (resized to the number taken, which is returned), reusing
+  // the values already in `out` and their storage: a loop that keeps `out` allocates nothing.
+  std::size_t take(std::vector<TakenSample<T>>& out, std::size_t max_samples = 64) {
+    const std::lock_guard lock(mutex_);
+    if (serdata_.size() < max_samples) {
+      serdata_.resize(max_samples);
+      infos_.resize(max_samples);
+    }
+    std::fill_n(serdata_.begin(), max_samples, nullptr);
+    const dds_return_t n = check(dds_takecdr(handle_, serdata_.data(), static_cast<uint32_t>(max_samples),
+                                             infos_.data(), 0),
+                                 "dds_takecdr", subject_);
+    const Unref unref{serdata_.data(), static_cast<std::size_t>(n)};
+    const std::int64_t now = dds_time();
+    std::size_t taken = 0;
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!infos_[i].valid_data) continue;   // disposal / unregistration notices carry no report
+      if (taken == out.size()) out.emplace_back();
+      TakenSample<T>& sample = out[taken++];
+      sample.source_time_ns = infos_[i].source_timestamp;
+      sample.receive_time_ns = now;
+      convert(*serdata_[i], sample);
+    }
+    out.resize(taken);
+    return taken;
   }
 
   std::uint32_t matched_writers() const { return detail::matched_publications(handle_); }
@@ -165,9 +187,47 @@ class Reader {
   const std::string& description() const { return subject_; }
 
  private:
+  using Wire = typename Traits::wire_type;
+  struct WireDeleter {
+    void operator()(Wire* wire) const { dds_sample_free(wire, Traits::descriptor(), DDS_FREE_ALL); }
+  };
+  // Drops the references dds_takecdr handed out, also when a conversion throws.
+  struct Unref {
+    ddsi_serdata** serdata;
+    std::size_t n;
+    ~Unref() {
+      for (std::size_t i = 0; i < n; ++i)
+        if (serdata[i] != nullptr) ddsi_serdata_unref(serdata[i]);
+    }
+  };
+
+  void convert(const ddsi_serdata& serdata, TakenSample<T>& sample) {
+    if (!wire_) {
+      wire_.reset(static_cast<Wire*>(dds_alloc(sizeof(Wire))));
+      std::memset(static_cast<void*>(wire_.get()), 0, sizeof(Wire));
+    }
+    if (!ddsi_serdata_to_sample(&serdata, wire_.get(), nullptr, nullptr)) {
+      sample.value.reset();
+      sample.error = subject_ + ": a received sample could not be deserialized";
+      return;
+    }
+    try {
+      if (!sample.value) sample.value.emplace();
+      idl::from_wire(*wire_, *sample.value);
+      sample.error.clear();
+    } catch (const idl::MalformedSample& e) {
+      sample.value.reset();
+      sample.error = e.what();
+    }
+  }
+
   std::string subject_;
   dds_entity_t handle_;
   dds_entity_t waitset_;
+  std::mutex mutex_;                        // take() may be called from several threads
+  std::vector<ddsi_serdata*> serdata_;      // kept across takes
+  std::vector<dds_sample_info_t> infos_;
+  std::unique_ptr<Wire, WireDeleter> wire_;   // the C struct samples are deserialized into, reused
 };
 
 }  // namespace sfc::dds

@@ -2,15 +2,18 @@
 // sfc_report.idl, which are what the Cyclone DDS C API writes and reads.
 //
 // Writing: WireSample<T> lays a value out as its wire struct without copying strings or byte
-// payloads (it borrows them, so the value must outlive the WireSample). Reading: from_wire()
-// copies a received struct into a value and rejects samples that break the report format (a part
-// count that disagrees with the parts carried, an unknown enum value, non-finite numbers) with a
-// MalformedSample naming the field, the value and the constraint.
+// payloads (it borrows them, so the value must outlive the use of get()); assign() lays out the
+// next value reusing the same WireSample, so a writer that keeps one allocates nothing per sample.
+// Reading: from_wire() copies a received struct into a value and rejects samples that break the
+// report format (a part count that disagrees with the parts carried, an unknown enum value,
+// non-finite numbers) with a MalformedSample naming the field, the value and the constraint. The
+// overload into an existing value reuses its strings' and vectors' storage.
 //
 //   sfc::idl::WireSample<sfc::idl::SuperquadricReport> wire(report);
 //   dds_write(writer, wire.get());
 //   ...
 //   sfc::idl::SuperquadricReport back = sfc::idl::from_wire(*received);   // may throw
+//   sfc::idl::from_wire(*received, back);                                 // reuses back's buffers
 //
 // TopicTraits<T> names each type's DDS topic and its generated type descriptor, so generic code
 // (sfc::dds::Topic<T>, Writer<T>, Reader<T>) needs nothing else.
@@ -65,9 +68,11 @@ class WireSample;
 template <>
 class WireSample<SuperquadricReport> {
  public:
-  explicit WireSample(const SuperquadricReport& value);
+  WireSample() = default;
+  explicit WireSample(const SuperquadricReport& value) { assign(value); }
   WireSample(const WireSample&) = delete;
   WireSample& operator=(const WireSample&) = delete;
+  const sfc_report_SuperquadricReport* assign(const SuperquadricReport& value);
   const sfc_report_SuperquadricReport* get() const { return &wire_; }
 
  private:
@@ -78,9 +83,11 @@ class WireSample<SuperquadricReport> {
 template <>
 class WireSample<Alarm> {
  public:
-  explicit WireSample(const Alarm& value);
+  WireSample() = default;
+  explicit WireSample(const Alarm& value) { assign(value); }
   WireSample(const WireSample&) = delete;
   WireSample& operator=(const WireSample&) = delete;
+  const sfc_report_Alarm* assign(const Alarm& value);
   const sfc_report_Alarm* get() const { return &wire_; }
 
  private:
@@ -90,9 +97,11 @@ class WireSample<Alarm> {
 template <>
 class WireSample<BrickHealth> {
  public:
-  explicit WireSample(const BrickHealth& value);
+  WireSample() = default;
+  explicit WireSample(const BrickHealth& value) { assign(value); }
   WireSample(const WireSample&) = delete;
   WireSample& operator=(const WireSample&) = delete;
+  const sfc_report_BrickHealth* assign(const BrickHealth& value);
   const sfc_report_BrickHealth* get() const { return &wire_; }
 
  private:
@@ -103,9 +112,11 @@ class WireSample<BrickHealth> {
 template <>
 class WireSample<GeometryBlob> {
  public:
-  explicit WireSample(const GeometryBlob& value);
+  WireSample() = default;
+  explicit WireSample(const GeometryBlob& value) { assign(value); }
   WireSample(const WireSample&) = delete;
   WireSample& operator=(const WireSample&) = delete;
+  const sfc_report_GeometryBlob* assign(const GeometryBlob& value);
   const sfc_report_GeometryBlob* get() const { return &wire_; }
 
  private:
@@ -117,5 +128,11 @@ SuperquadricReport from_wire(const sfc_report_SuperquadricReport& wire);
 Alarm from_wire(const sfc_report_Alarm& wire);
 BrickHealth from_wire(const sfc_report_BrickHealth& wire);
 GeometryBlob from_wire(const sfc_report_GeometryBlob& wire);
+// The same into an existing value, reusing its storage; after a MalformedSample `into` holds a
+// partial copy and must not be used as a value.
+void from_wire(const sfc_report_SuperquadricReport& wire, SuperquadricReport& into);
+void from_wire(const sfc_report_Alarm& wire, Alarm& into);
+void from_wire(const sfc_report_BrickHealth& wire, BrickHealth& into);
+void from_wire(const sfc_report_GeometryBlob& wire, GeometryBlob& into);
 
 }  // namespace sfc::idl
