@@ -21,6 +21,13 @@ std::string violated(const std::string& what, double value, const std::string& c
   return s.str();
 }
 
+// Refinement runs on this many of the points in use, then polishes on all of them for at most
+// kPolishIterations (a quarter of the iteration limit when that is smaller).
+constexpr std::size_t kCoarsePoints = 160;
+constexpr int kPolishIterations = 8;
+// RMS of the best residuals (the score) below this fraction of the part's size: an exact fit.
+constexpr double kExactFit = 1e-3;
+
 std::size_t free_parameter_count(Deformation d) {
   return d == Deformation::kNone ? 11 : d == Deformation::kAll ? 15 : 13;
 }
@@ -43,9 +50,27 @@ void check_points(std::span<const Eigen::Vector3d> points, const FitOptions& opt
 }
 
 std::vector<Eigen::Vector3d> subsample(std::span<const Eigen::Vector3d> points, std::size_t count, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  if (points.size() > 8 * count) {
+    // A large part (a floor pan has 200,000 points): draw distinct indices (Floyd's algorithm)
+    // instead of copying and shuffling the whole cloud, then put them in random order.
+    std::vector<std::size_t> picked;
+    picked.reserve(count);
+    std::vector<bool> taken(points.size(), false);
+    for (std::size_t j = points.size() - count; j < points.size(); ++j) {
+      const std::size_t t = std::uniform_int_distribution<std::size_t>(0, j)(rng);
+      const std::size_t k = taken[t] ? j : t;
+      taken[k] = true;
+      picked.push_back(k);
+    }
+    std::shuffle(picked.begin(), picked.end(), rng);
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(count);
+    for (std::size_t k : picked) out.push_back(points[k]);
+    return out;
+  }
   std::vector<Eigen::Vector3d> out(points.begin(), points.end());
   if (out.size() <= count) return out;
-  std::mt19937 rng(seed);
   // Partial Fisher-Yates: the first `count` entries become a uniform random subset.
   for (std::size_t i = 0; i < count; ++i) {
     std::uniform_int_distribution<std::size_t> pick(i, out.size() - 1);
@@ -168,6 +193,13 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
     return std::accumulate(score_buffer.begin(), score_buffer.begin() + kept, 0.0) / static_cast<double>(kept);
   };
 
+  auto untrimmed_score = [&](const Parameters& p) {
+    detail::radial_residuals(scoring, p, score_buffer);
+    double sum = 0;
+    for (double v : score_buffer) sum += v * v;
+    return sum / static_cast<double>(std::max<std::size_t>(1, score_buffer.size()));
+  };
+
   // Screening: a few iterations on a small subsample, in two parts so that a candidate can be
   // dropped after the first three (cheap early rejection).
   const int screen_iterations = std::max(1, options.start_iterations);
@@ -208,7 +240,7 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
   };
 
   // 1. Starts: each principal axis as z, each with three shapes (ellipsoid, rounded, pinched);
-  // all get a first look, the three best the rest of the screening; the best is refined.
+  // all get a first look, the four best the rest of the screening; the best is refined.
   Parameters best;
   if (options.initial) {
     best = *options.initial;
@@ -216,24 +248,65 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
     std::vector<Screened> starts;
     auto guesses = detail::initial_guesses(frame);
     if (deformed) guesses.resize(3);
+    // A start that already explains the points to 0.1 % of the part's size after its first look,
+    // all of them (the score alone is trimmed: a wrong model can fit three quarters of a pipe),
+    // ends the search: clean data only, noise and outliers keep every score above that, and
+    // the remaining starts could only tie it.
+    bool exact = false;
     for (const auto& guess : guesses) {
       if (stopped) break;
       starts.push_back(screen_first(guess, outliers));
+      starts.back().score = score(starts.back().parameters);
+      if (!deformed && std::sqrt(starts.back().score) < kExactFit * scale &&
+          std::sqrt(untrimmed_score(starts.back().parameters)) < kExactFit * scale) {
+        exact = true;
+        break;
+      }
     }
-    for (auto& c : starts) c.score = score(c.parameters);
     std::sort(starts.begin(), starts.end(), [](const Screened& x, const Screened& y) { return x.score < y.score; });
-    const std::size_t keep = std::min<std::size_t>(3, starts.size());
+    // Four, not three: on the benchmark the fourth-best first look was the right basin in 2 of
+    // 50 patches and 3 of 50 half views (noise and outliers: no change), for ~3 more iterations.
+    const std::size_t keep = exact ? 0 : std::min<std::size_t>(4, starts.size());
     for (std::size_t i = 0; i < keep; ++i) screen_rest(starts[i]);
     best = starts.empty() ? detail::initial_guesses(frame).front()
-                          : std::min_element(starts.begin(), starts.begin() + keep, [](const Screened& x, const Screened& y) {
+                          : std::min_element(starts.begin(), starts.begin() + std::max<std::size_t>(keep, 1), [](const Screened& x, const Screened& y) {
                               return x.score < y.score;
                             })->parameters;
   }
 
+  // Refinement, coarse to fine: LM's iterations on a random subset of the points in use (the
+  // sample is in random order, so a prefix), then a few polishing iterations on all of them. Most
+  // of a fit's iterations happen on the subset, and there 160 points rank and place a
+  // model as well as all of them; the polish takes the last digits of precision from the rest.
+  detail::Problem coarse = problem;
+  const std::size_t coarse_points = std::max<std::size_t>(kCoarsePoints, options.start_points);
+  // Only for deformed models: their iterations are dearer and they use many more of them; for
+  // undeformed ones the starts dominate and the coarse stage saved nothing on the benchmark.
+  const bool two_stage = deformed && problem.points.size() > coarse_points + coarse_points / 2;
+  if (two_stage) {
+    coarse.points.resize(coarse_points);
+    coarse.free_space.resize(std::min(coarse.free_space.size(), coarse.free_space.size() * coarse_points / problem.points.size() + 4));
+  }
+  const int polish_iterations = two_stage ? std::min(kPolishIterations, options.max_iterations / 4) : 0;
+  auto refine = [&](const Parameters& start, detail::OutlierModel& om, int index) {
+    if (polish_iterations == 0) {
+      problem.weights.assign(problem.points.size(), 1.0);
+      return solve(problem, start, om, options.max_iterations, index);
+    }
+    coarse.weights.assign(coarse.points.size(), 1.0);
+    const auto first = solve(coarse, start, om, options.max_iterations - polish_iterations, index);
+    if (first.stop_reason == "stopped by callback" || first.stop_reason == "error threshold") return first;
+    problem.weights.assign(problem.points.size(), 1.0);
+    auto polished = solve(problem, first.parameters, om, polish_iterations, index);
+    polished.iterations += first.iterations;
+    if (polished.stop_reason == "iteration limit") polished.stop_reason = first.stop_reason;
+    return polished;
+  };
+
   // 2. Refine the best start on all points in use.
   detail::SolveOutcome outcome{best, 0, 0, "stopped by callback"};
   detail::OutlierModel refined_outliers = outliers;
-  if (!stopped) outcome = solve(problem, best, refined_outliers, options.max_iterations, -1);
+  if (!stopped) outcome = refine(best, refined_outliers, -1);
   stopped = stopped || outcome.stop_reason == "stopped by callback";
 
   // 3. Similar shapes (as EMS does): LM ends most often in a solution whose cross-section is
@@ -242,7 +315,7 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
   // Skipped when the refined fit already explains the points to 0.1 % of the part's size: only
   // clean data get there, and there a wrong basin leaves residuals far above that.
   double best_score = score(outcome.parameters);
-  const bool good_enough = std::sqrt(best_score) < 1e-3 * scale;
+  const bool good_enough = std::sqrt(best_score) < kExactFit * scale;
   for (int round = 0; round < 2 && !stopped && !options.initial && !good_enough; ++round) {
     bool improved = false;
     const Parameters current = outcome.parameters;
@@ -255,9 +328,8 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
       screen_rest(c);
       if (stopped) break;
       if (c.score >= best_score) continue;
-      problem.weights.assign(problem.points.size(), 1.0);
       detail::OutlierModel om = c.outliers;
-      auto trial = solve(problem, c.parameters, om, options.max_iterations, start_index++);
+      auto trial = refine(c.parameters, om, start_index++);
       stopped = trial.stop_reason == "stopped by callback";
       if (const double sc = score(trial.parameters); sc < 0.98 * best_score) {
         best_score = sc;
@@ -285,18 +357,24 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
     for (std::size_t k = 0; k < n; ++k) evenly_spaced.push_back(points[k * points.size() / n]);
     measured = evenly_spaced;
   }
-  result.residual = residual_statistics(result.parameters, measured);
-  if (options.robust && outliers.sigma > 0) {
+  const bool em_measured = options.robust && outliers.sigma > 0;
+  std::vector<double> d;
+  if (em_measured) {
     // The residual the outlier model was estimated on (normal-scaled or plain radial).
-    detail::Problem all = problem;
+    detail::Problem all;
+    all.cost = problem.cost;
+    all.deformation = problem.deformation;
+    all.normal_scaled = problem.normal_scaled;
     all.points.assign(measured.begin(), measured.end());
-    std::vector<double> d;
     detail::radial_residuals(all, result.parameters, d);
     const double area = detail::model_area(result.parameters);
     std::size_t inliers = 0;
     for (double v : d) inliers += detail::inlier_probability(outliers, area, v) > 0.5;
     result.inlier_fraction = static_cast<double>(inliers) / measured.size();
   }
+  // Plain radial residuals are the statistics' distances already: no second pass.
+  result.residual = em_measured && !problem.normal_scaled ? detail::statistics_of_residuals(std::move(d))
+                                                          : residual_statistics(result.parameters, measured);
   result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -24,6 +24,21 @@ double rms_radial(const Problem& problem, const std::vector<double>& d) {
   return wsum > 0 ? std::sqrt(sum / wsum) : 0;
 }
 
+// Whether local coordinate c (a size or a shape exponent) sits on its bound with a step `step`
+// that would leave the box.
+bool at_bound_outwards(const Problem& problem, const Parameters& p, int c, double step) {
+  auto pinned = [&](double v, double lo, double hi) { return (v <= lo && step < 0) || (v >= hi && step > 0); };
+  switch (c) {
+    case kLocalA1: case kLocalA2: case kLocalA3:
+      return pinned(p.size[c - kLocalA1], problem.bounds.min_size, problem.bounds.max_size);
+    case kLocalE1: return pinned(p.epsilon1, kMinEpsilon, kMaxEpsilon);
+    case kLocalE2: return pinned(p.epsilon2, kMinEpsilon, kMaxEpsilon);
+    // Not the tapers: held at +-1, plate-like parts (a floor pan) settled into a different
+    // fully tapered box from scan to scan, and the anomaly check compares those fits.
+    default: return false;
+  }
+}
+
 }  // namespace
 
 double model_area(const Parameters& params) { return ellipsoid_area(params.size); }
@@ -98,6 +113,21 @@ SolveOutcome levenberg_marquardt(Problem& problem, const Parameters& start, Outl
       a = h;
       for (int k = 0; k < n; ++k) a(k, k) += lambda * std::max(h(k, k), diag_floor);
       delta = a.ldlt().solve(-g);
+      // Active bounds: a coordinate at its bound whose step points outwards is held fixed and
+      // the step solved again without it. Clamping such a step instead makes it a poor one that
+      // LM rejects, so every iteration would cost a failed trial and a larger lambda (a shape at
+      // e = 0.1 or 1.9 then crawls to convergence).
+      bool held = false;
+      NormalVector rhs = -g;
+      for (int k = 0; k < n; ++k) {
+        if (!at_bound_outwards(problem, p, active[k], delta[k])) continue;
+        a.row(k).setZero();
+        a.col(k).setZero();
+        a(k, k) = 1;
+        rhs[k] = 0;
+        held = true;
+      }
+      if (held) delta = a.ldlt().solve(rhs);
       LocalVector full = LocalVector::Zero();
       for (int k = 0; k < n; ++k) full[active[k]] = delta[k];
       if (!full.allFinite()) {

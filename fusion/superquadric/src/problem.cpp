@@ -74,9 +74,9 @@ void pose_gradient(const Eigen::Matrix3d& r0, const Eigen::Vector3d& c, const Ei
   g[kLocalTz] = dt[2];
 }
 
-double analytic_row(const Parameters& p, const Eigen::Matrix3d& r0, const Eigen::Vector3d& point, Cost cost,
-                    double* g) {
-  const Eigen::Vector3d c = r0.transpose() * (point - p.translation);
+// The residual at a canonical point c of the undeformed model: fills the size and shape entries of
+// g and the gradient with respect to c (drc); shared by the undeformed and the deformed rows.
+double canonical_row(const Parameters& p, const Eigen::Vector3d& c, Cost cost, double* g, Eigen::Vector3d& drc_out) {
   const double a[3] = {p.size[0], p.size[1], p.size[2]};
   const double e1 = p.epsilon1, e2 = p.epsilon2;
   double l[3], dl_dc[3], dl_da[3];
@@ -127,13 +127,84 @@ double analytic_row(const Parameters& p, const Eigen::Matrix3d& r0, const Eigen:
     dr_de1 = v * L * e + dr_dL * dL_de1;
     dr_de2 = dr_dL * dL_de2;
   }
-  const Eigen::Vector3d drc(dr_dc[0], dr_dc[1], dr_dc[2]);
+  drc_out = Eigen::Vector3d(dr_dc[0], dr_dc[1], dr_dc[2]);
   g[kLocalA1] = dr_da[0];
   g[kLocalA2] = dr_da[1];
   g[kLocalA3] = dr_da[2];
   g[kLocalE1] = dr_de1;
   g[kLocalE2] = dr_de2;
+  return r;
+}
+
+double analytic_row(const Parameters& p, const Eigen::Matrix3d& r0, const Eigen::Vector3d& point, Cost cost,
+                    double* g) {
+  const Eigen::Vector3d c = r0.transpose() * (point - p.translation);
+  Eigen::Vector3d drc;
+  const double r = canonical_row(p, c, cost, g, drc);
   pose_gradient(r0, c, drc, g);
+  return r;
+}
+
+// A deformed model's row (plain radial or Solina residual), hand-chained: the pose gives
+// q = R0^T (x - t); unbending u(q, b) is differentiated with a 5-partial dual (its three inputs
+// and the bending vector: a few dozen operations); untapering c(u, a3, kx, ky) by hand; the
+// residual at c by canonical_row. Several times cheaper than carrying 15 partials through every
+// operation of the model (Dual<15>); tests compare the two.
+struct DeformedModel {
+  bool tapered = false, bent = false;
+  double bx = 0, by = 0;
+};
+
+double deformed_row(const Parameters& p, const Eigen::Matrix3d& r0, const DeformedModel& m, const Eigen::Vector3d& point,
+                    Cost cost, double* g) {
+  const Eigen::Vector3d q0 = r0.transpose() * (point - p.translation);
+  Eigen::Vector3d u = q0;
+  Eigen::Matrix<double, 3, 5> du;  // d u / d (q0, bx, by)
+  if (m.bent) {
+    using D5 = Dual<5>;
+    const Vec3<D5> q{D5::variable(q0.x(), 0), D5::variable(q0.y(), 1), D5::variable(q0.z(), 2)};
+    const Vec3<D5> v = unbend(q, D5::variable(m.bx, 3), D5::variable(m.by, 4));
+    u = {v.x.v, v.y.v, v.z.v};
+    du.row(0) = v.x.g.transpose();
+    du.row(1) = v.y.g.transpose();
+    du.row(2) = v.z.g.transpose();
+  } else {
+    du.setZero();
+    du.leftCols<3>().setIdentity();
+  }
+  Eigen::Vector3d c = u;
+  Eigen::Matrix3d dc_du = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d dc_da3 = Eigen::Vector3d::Zero();
+  double dcx_dkx = 0, dcy_dky = 0;
+  if (m.tapered) {
+    // c = (u_x / fx, u_y / fy, u_z),  f = k u_z / a3 + 1 (clamped at 1e-3 as untaper does).
+    const double a3 = p.size[2];
+    const double k[2] = {p.taper_x, p.taper_y};
+    for (int i = 0; i < 2; ++i) {
+      const double f = k[i] * u.z() / a3 + 1;
+      if (f < 1e-3) {
+        c[i] = u[i] / 1e-3;
+        dc_du(i, i) = 1 / 1e-3;
+        continue;
+      }
+      c[i] = u[i] / f;
+      dc_du(i, i) = 1 / f;
+      const double df = -u[i] / (f * f);  // d c_i / d f
+      dc_du(i, 2) = df * k[i] / a3;
+      dc_da3[i] = df * (-k[i] * u.z() / (a3 * a3));
+      (i == 0 ? dcx_dkx : dcy_dky) = df * u.z() / a3;
+    }
+  }
+  Eigen::Vector3d drc;
+  const double r = canonical_row(p, c, cost, g, drc);
+  g[kLocalA3] += drc.dot(dc_da3);
+  g[kLocalTaperX] = drc[0] * dcx_dkx;
+  g[kLocalTaperY] = drc[1] * dcy_dky;
+  const Eigen::Vector3d dru = dc_du.transpose() * drc;
+  const Eigen::Matrix<double, 5, 1> drqb = du.transpose() * dru;
+  g[kLocalBendX] = drqb[3];
+  g[kLocalBendY] = drqb[4];
+  pose_gradient(r0, q0, drqb.head<3>(), g);
   return r;
 }
 
@@ -310,7 +381,10 @@ double normal_equations_n(const Problem& problem, const Parameters& p, const std
 
 double normal_equations(const Problem& problem, const Parameters& p, NormalMatrix& jtj, NormalVector& jtr) {
   const auto active = problem.active();
-  if (!undeformed(problem, p)) {
+  const bool plain = undeformed(problem, p);
+  const bool normal = problem.normal_scaled && problem.cost == Cost::kRadial;
+  if (!plain && normal) {
+    // The normal-scaled residual of a deformed model has no hand-derived row: automatic.
     switch (active.size()) {
       case 11: return normal_equations_n<11>(problem, p, active, jtj, jtr);
       case 13: return normal_equations_n<13>(problem, p, active, jtj, jtr);
@@ -318,34 +392,58 @@ double normal_equations(const Problem& problem, const Parameters& p, NormalMatri
     }
     assert(false && "unexpected number of free parameters");
   }
-  // Undeformed: the hand-derived rows (scaled by sqrt(w)) into an n x 11 block, then one
-  // blocked product for J^T J: several times cheaper than per-row rank updates.
+  // Hand-derived rows (scaled by sqrt(w)) into an n x k block, then one blocked product for
+  // J^T J: several times cheaper than per-row rank updates.
   const Eigen::Matrix3d r0 = p.rotation_matrix();
-  const bool normal = problem.normal_scaled && problem.cost == Cost::kRadial;
-  thread_local Eigen::Matrix<double, Eigen::Dynamic, 11> rows;
+  DeformedModel dm;
+  if (!plain) {
+    LocalModel<double> flags = constant_model<double>(p);
+    set_flags(flags, problem, p);
+    dm.tapered = flags.tapered;
+    dm.bent = flags.bent;
+    const Eigen::Vector2d b = bend_vector(p);
+    dm.bx = b.x();
+    dm.by = b.y();
+  }
+  const int k_count = plain ? 11 : static_cast<int>(active.size());
+  // Fixed 11 columns for undeformed models (the common case: Eigen's fixed-width product is
+  // the cheaper one), dynamic for 13 or 15.
+  thread_local Eigen::Matrix<double, Eigen::Dynamic, 11> rows11;
+  thread_local Eigen::MatrixXd rows_n;
   thread_local Eigen::VectorXd values;
-  rows.resize(problem.residual_count(), 11);
+  if (plain) rows11.resize(problem.residual_count(), 11);
+  else rows_n.resize(problem.residual_count(), k_count);
   values.resize(problem.residual_count());
   double g[kLocalCount];
   int used = 0;
+  auto row = [&](const Eigen::Vector3d& x) {
+    if (!plain) return deformed_row(p, r0, dm, x, problem.cost, g);
+    return normal ? analytic_row_normal(p, r0, x, g) : analytic_row(p, r0, x, problem.cost, g);
+  };
   auto add = [&](double r, double w) {
     const double s = std::sqrt(w);
-    for (int k = 0; k < 11; ++k) rows(used, k) = s * g[k];
+    if (plain) {
+      for (int k = 0; k < 11; ++k) rows11(used, k) = s * g[k];
+    } else {
+      for (int k = 0; k < k_count; ++k) rows_n(used, k) = s * g[active[k]];
+    }
     values[used++] = s * r;
   };
-  for (std::size_t i = 0; i < problem.points.size(); ++i) {
-    const double r = normal ? analytic_row_normal(p, r0, problem.points[i], g)
-                            : analytic_row(p, r0, problem.points[i], problem.cost, g);
-    add(r, problem.weights[i]);
-  }
+  for (std::size_t i = 0; i < problem.points.size(); ++i) add(row(problem.points[i]), problem.weights[i]);
   for (const auto& q : problem.free_space) {
-    const double r = normal ? analytic_row_normal(p, r0, q, g) : analytic_row(p, r0, q, problem.cost, g);
+    const double r = row(q);
     if (r < 0) add(r, problem.free_space_weight);
   }
-  const auto j = rows.topRows(used);
-  jtj.resize(11, 11);
-  jtj.noalias() = j.transpose() * j;
-  jtr.noalias() = j.transpose() * values.head(used);
+  jtj.resize(k_count, k_count);
+  if (plain) {
+    const auto j = rows11.topRows(used);
+    jtj.noalias() = j.transpose() * j;
+    jtr.noalias() = j.transpose() * values.head(used);
+  } else {
+    const auto j = rows_n.topRows(used);
+    jtj.noalias() = j.transpose() * j;
+    jtr.noalias() = j.transpose() * values.head(used);
+  }
   return values.head(used).squaredNorm();
 }
 
@@ -376,6 +474,15 @@ namespace sfc::superquadric::detail {
 double undeformed_residual(const Parameters& params, const Eigen::Vector3d& point, Cost cost, LocalVector& gradient) {
   gradient.setZero();
   return analytic_row(params, params.rotation_matrix(), point, cost, gradient.data());
+}
+double deformed_residual(const Parameters& params, const Eigen::Vector3d& point, Cost cost, LocalVector& gradient) {
+  gradient.setZero();
+  DeformedModel m;
+  m.tapered = m.bent = true;
+  const Eigen::Vector2d b = bend_vector(params);
+  m.bx = b.x();
+  m.by = b.y();
+  return deformed_row(params, params.rotation_matrix(), m, point, cost, gradient.data());
 }
 double undeformed_normal_scaled_residual(const Parameters& params, const Eigen::Vector3d& point, LocalVector& gradient) {
   gradient.setZero();

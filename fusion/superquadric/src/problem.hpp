@@ -9,6 +9,7 @@
 
 #include "sfc/superquadric/cost.hpp"
 #include "sfc/superquadric/model.hpp"
+#include "sfc/superquadric/statistics.hpp"
 
 namespace sfc::superquadric::detail {
 
@@ -44,6 +45,9 @@ double normal_equations(const Problem& problem, const Parameters& params, Normal
 void evaluate_jacobian(const Problem& problem, const Parameters& params, Eigen::VectorXd& r, Eigen::MatrixXd& j);
 /// Signed radial residuals of the problem's points (EM statistics).
 void radial_residuals(const Problem& problem, const Parameters& params, std::vector<double>& out);
+
+/// Mean, median, p95, rms and max of |d| (residual_statistics from residuals already computed).
+ResidualStatistics statistics_of_residuals(std::vector<double> d);
 
 /// Keeps every parameter within the model's and the problem's bounds.
 void clamp_to_bounds(const Problem& problem, Parameters& params);

@@ -18,6 +18,13 @@ ResidualStatistics residual_statistics(const Parameters& params, std::span<const
   problem.points.assign(points.begin(), points.end());
   std::vector<double> d;
   detail::radial_residuals(problem, params, d);
+  return detail::statistics_of_residuals(std::move(d));
+}
+
+ResidualStatistics detail::statistics_of_residuals(std::vector<double> d) {
+  ResidualStatistics s;
+  s.count = d.size();
+  if (d.empty()) return s;
   double sum = 0, sum2 = 0;
   for (auto& v : d) {
     v = std::abs(v);

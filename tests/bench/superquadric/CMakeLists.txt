@@ -5,3 +5,7 @@ if(BUILD_TESTING)
   add_test(NAME superquadric.bench_smoke COMMAND sfc-bench-superquadric --trials 2)
   set_tests_properties(superquadric.bench_smoke PROPERTIES LABELS superquadric TIMEOUT 60)
 endif()
+
+# The brick's fit stage on recorded part sets (x y z label text), single-threaded CPU time.
+add_executable(sfc-bench-superquadric-parts parts_benchmark.cpp)
+target_link_libraries(sfc-bench-superquadric-parts PRIVATE sfc::superquadric)

@@ -1,7 +1,7 @@
 // EMS-protocol benchmark for sfc_superquadric: success rate (Chamfer < 0.1), median Chamfer and
 // median / 95th-percentile fit time per setting, plus the 15-parameter (tapered, bent) variant.
 //
-//   sfc-bench-superquadric [--trials 50] [--seed 2026] [--only SUBSTRING] [--solver lm|nlopt] [--cost radial|solina]
+//   sfc-bench-superquadric [--trials 50] [--seed 2026] [--only SUBSTRING] [--row "11p half"] [--solver lm|nlopt] [--cost radial|solina]
 //                          [--no-robust] [--plain-radial] [--start-points N] [--max-points N]
 //                          [--per-trial] [--from-truth]
 #include <algorithm>
@@ -37,7 +37,7 @@ double thread_cpu_ms() {
 int main(int argc, char** argv) {
   int trials = 50;
   unsigned seed = 2026;
-  std::string only;
+  std::string only, row;  // row: exactly one setting, e.g. "11p patch60"
   sq::FitOptions base;
   bool per_trial = false;   // one line per trial: truth, fit, Chamfer (to study failures)
   bool from_truth = false;  // start at the (clamped) truth: separates local minima from cost bias
@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
     if (a == "--trials") trials = std::stoi(next());
     else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
     else if (a == "--only") only = next();
+    else if (a == "--row") row = next();
     else if (a == "--solver") base.solver = next() == "nlopt" ? sq::Solver::kNloptLbfgs : sq::Solver::kLevenbergMarquardt;
     else if (a == "--cost") base.cost = next() == "solina" ? sq::Cost::kSolina : sq::Cost::kRadial;
     else if (a == "--no-robust") base.robust = false;
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
     else if (a == "--per-trial") per_trial = true;
     else if (a == "--from-truth") from_truth = true;
     else {
-      std::fprintf(stderr, "unknown argument '%s'; valid: --trials N --seed S --only SUBSTRING --solver lm|nlopt --cost radial|solina --no-robust --plain-radial --start-points N --max-points N --per-trial --from-truth\n", a.c_str());
+      std::fprintf(stderr, "unknown argument '%s'; valid: --trials N --seed S --only SUBSTRING --row \"11p patch60\" --solver lm|nlopt --cost radial|solina --no-robust --plain-radial --start-points N --max-points N --per-trial --from-truth\n", a.c_str());
       return 2;
     }
   }
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
     for (const auto& s : settings) {
       const std::string label = std::string(deformed ? "15p " : "11p ") + s.name;
       if (!only.empty() && label.find(only) == std::string::npos) continue;
+      if (!row.empty() && label != row) continue;
       std::mt19937 rng(seed);
       std::vector<double> cd, ms, cpu;
       double points = 0, iterations = 0;
@@ -128,7 +130,7 @@ int main(int argc, char** argv) {
     }
   }
   // The size target: one 6,000-point part (full view, clean), time only.
-  if (only.empty() || std::string("6000").find(only) != std::string::npos || only == "6000") {
+  if ((row.empty() || row == "6000") && (only.empty() || std::string("6000").find(only) != std::string::npos || only == "6000")) {
     std::mt19937 rng(seed + 1);
     std::vector<double> ms, cpu, cd;
     sq::FitOptions options = base;

@@ -86,6 +86,27 @@ TEST(SuperquadricCost, HandDerivedUndeformedJacobianMatchesAutomatic) {
   }
 }
 
+TEST(SuperquadricCost, HandChainedDeformedJacobianMatchesAutomaticAndCentralDifferences) {
+  // Tapered and bent, mildly bent, and straight (the first-order unbending branch at k = 0).
+  for (double k : {0.25, 1e-9, 0.0}) {
+    auto p = base(true);
+    p.bend_curvature = k;
+    for (auto cost : {sq::Cost::kSolina, sq::Cost::kRadial}) {
+      for (const auto& x : probe_points(p)) {
+        sq::LocalVector automatic, hand;
+        const double r = sq::residual(p, x, cost, &automatic);
+        EXPECT_NEAR(sq::detail::deformed_residual(p, x, cost, hand), r, 1e-12);
+        for (int i = 0; i < sq::kLocalCount; ++i)
+          EXPECT_NEAR(hand[i], automatic[i], 1e-9 * (1 + std::abs(automatic[i]))) << "coordinate " << i << " k " << k;
+        if (k == 0.25) {
+          const sq::LocalVector n = numeric_gradient(p, x, cost);
+          for (int i = 0; i < sq::kLocalCount; ++i) EXPECT_NEAR(hand[i], n[i], 1e-5 * (1 + std::abs(n[i]))) << i;
+        }
+      }
+    }
+  }
+}
+
 TEST(SuperquadricCost, BendingGradientIsSmoothThroughZeroCurvature) {
   auto p = base(false);
   p.bend_curvature = 0;

@@ -58,6 +58,8 @@ namespace sfc::superquadric::detail {
 /// The solver's hand-derived Jacobian row for an undeformed model (exposed for the tests that
 /// check it against the automatic derivatives); fills the first 11 local coordinates.
 double undeformed_residual(const Parameters& params, const Eigen::Vector3d& point, Cost cost, LocalVector& gradient);
+/// The solver's hand-chained row for a tapered and bent model (all 15 local coordinates).
+double deformed_residual(const Parameters& params, const Eigen::Vector3d& point, Cost cost, LocalVector& gradient);
 /// The same for the normal-scaled radial residual.
 double undeformed_normal_scaled_residual(const Parameters& params, const Eigen::Vector3d& point, LocalVector& gradient);
 }  // namespace sfc::superquadric::detail
