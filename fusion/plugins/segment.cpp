@@ -19,18 +19,19 @@ class Segment : public sfc::Module {
     options_.watershed.merge_depth = c.at("merge_depth");
     options_.watershed.min_region_fraction = c.at("min_region_fraction");
     options_.watershed.min_region_vertices = c.at("min_region_vertices");
+    options_.region_statistics = false;  // the parts frame carries labels only
     if (auto why = options_.check(); !why.empty()) throw sfc::FatalError(why);
   }
 
+  // The input frame is read in place and copied once, into the output with the labels.
   void process(uint32_t, const sfc::Frame& in) override {
-    auto mesh = sfc::fusion::to_mesh(in.mesh());
-    auto segmentation = sfc::geometry::segment_parts(mesh, options_);
-    mesh.vertex_labels = std::move(segmentation.vertex_labels);
-    mesh.face_labels = std::move(segmentation.face_labels);
-    host().debug("segmented " + std::to_string(mesh.vertex_count()) + " vertices (" +
+    const auto view = in.mesh();
+    const auto segmentation = sfc::geometry::segment_parts(sfc::fusion::mesh_arrays(view), options_);
+    host().debug("segmented " + std::to_string(view.vertex_count()) + " vertices (" +
                  std::to_string(segmentation.coarse_vertices) + " cells) into " +
                  std::to_string(segmentation.regions.size()) + " regions");
-    host().emit(0, sfc::fusion::make_mesh_frame(host(), mesh), in);
+    host().emit(0, sfc::fusion::make_labeled_mesh_frame(host(), view, segmentation.vertex_labels, segmentation.face_labels),
+                in);
   }
 
  private:

@@ -1,5 +1,8 @@
 #include "sfc/geometry/mesh_io.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include "file_bytes.hpp"
 #include "ply_reader.hpp"
 
@@ -11,14 +14,20 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
 }
 
 bool TriangleMesh::is_consistent() const noexcept {
-  if (!normals.empty() && normals.size() != vertices.size()) return false;
   if (!vertex_labels.empty() && vertex_labels.size() != vertices.size()) return false;
   if (!face_labels.empty() && face_labels.size() != triangles.size()) return false;
+  return MeshArrays(*this).is_consistent();
+}
+
+bool MeshArrays::is_consistent() const noexcept {
+  if (!normals.empty() && normals.size() != vertices.size()) return false;
+  // No branch per index, so the loop vectorizes (a scan has ~1.5 million).
+  if (vertices.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) return false;
   const int n = static_cast<int>(vertices.size());
-  for (const auto& t : triangles)
-    for (int v : t)
-      if (v < 0 || v >= n) return false;
-  return true;
+  const int* index = triangles.empty() ? nullptr : triangles.data()->data();
+  int bad = 0;
+  for (std::size_t i = 0; i < 3 * triangles.size(); ++i) bad |= (index[i] < 0) | (index[i] >= n);
+  return bad == 0;
 }
 
 PointCloud TriangleMesh::to_point_cloud() const {

@@ -39,15 +39,20 @@ VertexAdjacency::VertexAdjacency(int vertex_count, const std::vector<std::array<
 
 void VertexAdjacency::sort_and_deduplicate() {
   const std::size_t n = offsets_.size() - 1;
-  // Sort and deduplicate in place, compacting the rows.
+  // Deduplicate each row in place (a stamp per neighbour: rows hold each neighbour several times,
+  // once per triangle or per fine edge), sort what is left, and compact the rows.
+  std::vector<int> seen_in_row(n, -1);
   int write = 0;
-  int row_start = 0;
   for (std::size_t v = 0; v < n; ++v) {
     const int begin = offsets_[v], end = offsets_[v + 1];
-    std::sort(neighbours_.begin() + begin, neighbours_.begin() + end);
-    row_start = write;
-    for (int i = begin; i < end; ++i)
-      if (i == begin || neighbours_[i] != neighbours_[i - 1]) neighbours_[write++] = neighbours_[i];
+    const int row_start = write;
+    for (int i = begin; i < end; ++i) {
+      const int u = neighbours_[i];
+      if (seen_in_row[u] == static_cast<int>(v)) continue;
+      seen_in_row[u] = static_cast<int>(v);
+      neighbours_[write++] = u;
+    }
+    std::sort(neighbours_.begin() + row_start, neighbours_.begin() + write);
     offsets_[v] = row_start;
   }
   offsets_[n] = write;

@@ -213,34 +213,46 @@ FloodResult flood_watersheds(const TriangleMesh& mesh, const Curvature& curvatur
   return out;
 }
 
-void finish_segmentation(const TriangleMesh& mesh, const std::vector<int>& region, const std::vector<int>& key,
-                         const std::vector<float>& k1v, const std::vector<float>& k2v, int min_size, Segmentation& seg) {
+namespace {
+
+// finish_segmentation with the per-vertex values read through `at` (the vertex itself, or its cell).
+template <class Index>
+void finish_segmentation_at(const MeshArrays& mesh, const std::vector<int>& region, const std::vector<int>& key,
+                            const std::vector<float>& k1v, const std::vector<float>& k2v, int min_size,
+                            Segmentation& seg, Index at, const CellMap& cells, bool statistics) {
   const int n = static_cast<int>(mesh.vertices.size());
   int regions = 0;
   for (int r : region) regions = std::max(regions, r + 1);
   std::vector<int> size(regions, 0);
-  for (int v = 0; v < n; ++v)
-    if (region[v] >= 0) ++size[region[v]];
+  if (cells.members) {  // the same counts, summed over the cells
+    for (std::size_t c = 0; c < region.size(); ++c)
+      if (const int r = region[c]; r >= 0) size[r] += (*cells.members)[c];
+  } else {
+    for (int v = 0; v < n; ++v)
+      if (const int r = region[at(v)]; r >= 0) ++size[r];
+  }
   std::vector<int> roots;
   for (int r = 0; r < regions; ++r)
     if (size[r] > 0) roots.push_back(r);
   std::stable_sort(roots.begin(), roots.end(), [&](int a, int b) { return size[a] > size[b]; });
-  seg.vertex_labels.assign(n, -1);
-  seg.face_labels.assign(mesh.triangles.size(), -1);
+  seg.face_labels.resize(mesh.triangles.size());
   std::vector<int> final_label(regions, -1);
   int next = 0;
   for (int r : roots)
     if (size[r] >= min_size) final_label[r] = next++;
-  for (int v = 0; v < n; ++v)
-    if (region[v] >= 0) seg.vertex_labels[v] = final_label[region[v]];
+  // A label per entry of `region` (vertex or cell), then one per vertex.
+  std::vector<int> label_of(region.size());
+  for (std::size_t i = 0; i < region.size(); ++i) label_of[i] = region[i] >= 0 ? final_label[region[i]] : -1;
+  seg.vertex_labels.resize(n);
+  for (int v = 0; v < n; ++v) seg.vertex_labels[v] = label_of[at(v)];
 
+  const int* vl = seg.vertex_labels.data();
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
-    const int a = seg.vertex_labels[t[0]], b = seg.vertex_labels[t[1]], c = seg.vertex_labels[t[2]];
+    const int a = vl[t[0]], b = vl[t[1]], c = vl[t[2]];
     seg.face_labels[f] = (a == b || a == c) ? a : (b == c ? b : a);
   }
 
-  // Per-region statistics.
   seg.regions.assign(next, RegionStats{});
   for (int r = 0; r < next; ++r) {
     seg.regions[r].label = r;
@@ -248,18 +260,28 @@ void finish_segmentation(const TriangleMesh& mesh, const std::vector<int>& regio
     seg.regions[r].box_max = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
     seg.regions[r].minimum_level = std::numeric_limits<int>::max();
   }
+  if (!statistics) {  // sizes only
+    for (int r = 0; r < regions; ++r)
+      if (final_label[r] >= 0) seg.regions[final_label[r]].vertex_count = size[r];
+    for (int r : seg.face_labels)
+      if (r >= 0) ++seg.regions[r].face_count;
+    return;
+  }
+
+  // Per-region statistics.
   std::vector<Eigen::Vector3d> centroid(next, Eigen::Vector3d::Zero());
   std::vector<double> k1(next, 0), k2(next, 0);
   for (int v = 0; v < n; ++v) {
     const int r = seg.vertex_labels[v];
     if (r < 0) continue;
+    const int i = at(v);
     RegionStats& s = seg.regions[r];
     ++s.vertex_count;
     centroid[r] += mesh.vertices[v].cast<double>();
     s.box_min = s.box_min.cwiseMin(mesh.vertices[v]);
     s.box_max = s.box_max.cwiseMax(mesh.vertices[v]);
-    k1[r] += k1v[v], k2[r] += k2v[v];
-    s.minimum_level = std::min(s.minimum_level, key[v]);
+    k1[r] += k1v[i], k2[r] += k2v[i];
+    s.minimum_level = std::min(s.minimum_level, key[i]);
   }
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const int r = seg.face_labels[f];
@@ -276,6 +298,18 @@ void finish_segmentation(const TriangleMesh& mesh, const std::vector<int>& regio
     s.mean_k1 = static_cast<float>(k1[r] / count);
     s.mean_k2 = static_cast<float>(k2[r] / count);
   }
+}
+
+}  // namespace
+
+void finish_segmentation(const MeshArrays& mesh, const std::vector<int>& region, const std::vector<int>& key,
+                         const std::vector<float>& k1, const std::vector<float>& k2, int min_size, Segmentation& seg,
+                         const CellMap& cells, bool statistics) {
+  if (cells.cell_of)
+    finish_segmentation_at(mesh, region, key, k1, k2, min_size, seg, [c = cells.cell_of->data()](int v) { return c[v]; },
+                           cells, statistics);
+  else
+    finish_segmentation_at(mesh, region, key, k1, k2, min_size, seg, [](int v) { return v; }, cells, statistics);
 }
 
 }  // namespace detail

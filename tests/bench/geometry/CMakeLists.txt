@@ -14,3 +14,18 @@ endif()
 add_test(NAME geometry.bench_smoke COMMAND bench_geometry_pipeline --size 64 --passes 2 --repeat 1)
 set_tests_properties(geometry.bench_smoke PROPERTIES LABELS geometry)
 
+
+# The range-mesh and segment plugins' process() as the brick calls them, on the simulator's images
+# (needs the host's loader, the simulator and both plugins in the build).
+if(TARGET sfc::sim AND TARGET sfc::core AND TARGET sfc_plugin_range_mesh AND TARGET sfc_plugin_segment)
+  find_package(yaml-cpp REQUIRED)
+  add_executable(bench_range_plugins bench_range_plugins.cpp)
+  target_link_libraries(bench_range_plugins PRIVATE sfc::core sfc::manifest sfc::sim sfc::range yaml-cpp)
+  add_dependencies(bench_range_plugins sfc_plugin_range_mesh sfc_plugin_segment)
+  target_compile_definitions(bench_range_plugins PRIVATE
+    SFC_BENCH_SCENES_DIR="${PROJECT_SOURCE_DIR}/configs/scenes"
+    SFC_BENCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+    SFC_BENCH_PLUGIN_DIR="$<TARGET_FILE_DIR:sfc_plugin_range_mesh>")
+  add_test(NAME geometry.bench_range_plugins_smoke COMMAND bench_range_plugins --images 1 --repeat 1 --profiles 128)
+  set_tests_properties(geometry.bench_range_plugins_smoke PROPERTIES LABELS geometry)
+endif()

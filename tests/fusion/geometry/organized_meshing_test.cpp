@@ -1,9 +1,13 @@
 #include "sfc/geometry/organized_meshing.hpp"
 
+#include "sfc/geometry/normals.hpp"
+
 #include "synthetic_surfaces.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <random>
 
 namespace sfc::geometry {
@@ -123,6 +127,67 @@ TEST(OrganizedMeshing, BadGridAndOptionsAreRejectedWithTheConstraint) {
     EXPECT_NE(std::string(e.what()).find("max_view_angle_deg = 120.000000. Violated constraint: 0 < max_view_angle_deg <= 90"),
               std::string::npos)
         << e.what();
+  }
+}
+
+
+// The range-mesh plugin keeps one mesher for every image: its buffers carry over from a larger or
+// holier grid to the next, and the result must be what a fresh one-shot meshing gives.
+TEST(OrganizedMeshing, AReusedMesherGivesWhatOneShotMeshingGives) {
+  OrganizedMeshOptions o;
+  o.keep_isolated_vertices = false;
+  OrganizedMesher mesher(o);
+  const OrganizedGrid grids[] = {stepped_ceiling(101, 60, 0.05f, 7), stepped_ceiling(57, 90, 0.3f, 8),
+                                 stepped_ceiling(101, 60, 0.f, 9), stepped_ceiling(20, 3, 0.5f, 10)};
+  for (const auto& g : grids) {
+    std::vector<int> vmap_fresh, vmap_reused;
+    const TriangleMesh fresh = mesh_organized_grid(g, o, &vmap_fresh);
+    const TriangleMesh& reused = mesher.mesh(g, &vmap_reused);
+    EXPECT_EQ(reused.vertices, fresh.vertices);
+    EXPECT_EQ(reused.normals, fresh.normals);
+    EXPECT_EQ(reused.triangles, fresh.triangles);
+    EXPECT_EQ(vmap_reused, vmap_fresh);
+    EXPECT_TRUE(reused.is_consistent());
+  }
+}
+
+// Normals are summed while triangulating; they must equal compute_vertex_normals on the result
+// (no isolated vertex here, so none falls back to the sensor direction).
+TEST(OrganizedMeshing, NormalsAreTheAreaWeightedTriangleNormals) {
+  OrganizedMeshOptions o;
+  o.keep_isolated_vertices = false;
+  TriangleMesh m = mesh_organized_grid(stepped_ceiling(101, 60, 0.05f, 7), o);
+  ASSERT_GT(m.triangle_count(), 8000u);
+  const auto normals = m.normals;
+  compute_vertex_normals(m);
+  EXPECT_EQ(normals, m.normals);
+}
+
+TEST(OrganizedMeshing, WriteFillsTheCallersArraysWithTheSameMesh) {
+  const OrganizedGrid g = stepped_ceiling(101, 60, 0.05f, 7);
+  OrganizedMesher mesher;
+  const TriangleMesh m = mesh_organized_grid(g);
+  const auto counts = mesher.triangulate(g);
+  ASSERT_EQ(counts.vertices, m.vertex_count());
+  ASSERT_EQ(counts.triangles, m.triangle_count());
+  std::vector<float> xyz(3 * counts.vertices), normals(3 * counts.vertices);
+  std::vector<std::uint32_t> indices(3 * counts.triangles);
+  std::vector<int> vmap;
+  mesher.write(xyz, normals, indices, &vmap);
+  for (std::size_t v = 0; v < counts.vertices; ++v)
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(xyz[3 * v + k], m.vertices[v][k]) << v;
+      ASSERT_EQ(normals[3 * v + k], m.normals[v][k]) << v;
+    }
+  for (std::size_t t = 0; t < counts.triangles; ++t)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(indices[3 * t + k], static_cast<std::uint32_t>(m.triangles[t][k])) << t;
+  EXPECT_EQ(static_cast<std::size_t>(std::count_if(vmap.begin(), vmap.end(), [](int v) { return v >= 0; })), counts.vertices);
+  xyz.pop_back();
+  try {
+    mesher.write(xyz, normals, indices);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("valid: 3 x the counts triangulate() returned"), std::string::npos) << e.what();
   }
 }
 

@@ -95,5 +95,73 @@ TEST(PartSegmentation, GapsNarrowerThanACellAreBridged) {
   EXPECT_EQ(segment_parts(plane_with_gap(61, 62, 0.f), o).regions.size(), 2u);
 }
 
+
+// What the segment plugin asks for: no per-region statistics, the same labels and counts.
+TEST(PartSegmentation, WithoutStatisticsTheLabelsAndCountsAreTheSame) {
+  const auto scene = testing::undercarriage_scene(256);
+  const TriangleMesh mesh = mesh_organized_grid(scene.grid);
+  PartSegmentationOptions o;
+  o.cell_size = 0.008f;
+  const PartSegmentation full = segment_parts(mesh, o);
+  o.region_statistics = false;
+  const PartSegmentation lean = segment_parts(mesh, o);
+  ASSERT_GE(full.regions.size(), 3u);
+  EXPECT_EQ(lean.vertex_labels, full.vertex_labels);
+  EXPECT_EQ(lean.face_labels, full.face_labels);
+  ASSERT_EQ(lean.regions.size(), full.regions.size());
+  for (std::size_t r = 0; r < full.regions.size(); ++r) {
+    EXPECT_EQ(lean.regions[r].label, full.regions[r].label);
+    EXPECT_EQ(lean.regions[r].vertex_count, full.regions[r].vertex_count);
+    EXPECT_EQ(lean.regions[r].face_count, full.regions[r].face_count);
+    EXPECT_GT(full.regions[r].area, 0.0);
+  }
+}
+
+// The segment plugin hands a mesh frame's arrays in place (MeshArrays): same result as the mesh.
+TEST(PartSegmentation, ArraysInPlaceGiveTheSameSegmentation) {
+  const auto scene = testing::undercarriage_scene(128);
+  const TriangleMesh mesh = mesh_organized_grid(scene.grid);
+  MeshArrays view;
+  view.vertices = mesh.vertices, view.triangles = mesh.triangles, view.normals = mesh.normals;
+  const PartSegmentation a = segment_parts(mesh), b = segment_parts(view);
+  EXPECT_EQ(a.vertex_labels, b.vertex_labels);
+  EXPECT_EQ(a.face_labels, b.face_labels);
+  EXPECT_EQ(a.coarse_vertices, b.coarse_vertices);
+}
+
+TEST(PartSegmentation, AnInconsistentMeshIsRefusedNamingTheProblem) {
+  TriangleMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  try {
+    segment_parts(mesh);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("triangle 1 names vertex 3; valid: 0 to 2"), std::string::npos) << e.what();
+  }
+  mesh.triangles = {{0, 1, 2}};
+  mesh.normals = {{0, 0, 1}};
+  try {
+    segment_parts(mesh);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("1 normals for 3 vertices; valid: none or one per vertex"), std::string::npos)
+        << e.what();
+  }
+}
+
+
+// Cells much smaller than the sampling: one cell per vertex, so the cell table grows many times
+// past its first size and must still give every vertex its own cell, in vertex order.
+TEST(PartSegmentation, OneCellPerVertexWhenCellsAreTiny) {
+  const auto scene = testing::undercarriage_scene(96);
+  const TriangleMesh mesh = mesh_organized_grid(scene.grid);
+  PartSegmentationOptions o;
+  o.cell_size = 1e-5f;
+  const PartSegmentation seg = segment_parts(mesh, o);
+  EXPECT_EQ(seg.coarse_vertices, static_cast<int>(mesh.vertex_count()));
+  EXPECT_EQ(seg.vertex_labels.size(), mesh.vertex_count());
+}
+
 }  // namespace
 }  // namespace sfc::geometry

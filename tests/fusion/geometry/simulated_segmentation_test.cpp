@@ -56,5 +56,47 @@ TEST_P(SimulatedScene, EveryPartOverTwoPercentIsCorrectlyDetected) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SimulatedScene, ::testing::Values("sedan_exhaust", "axle_fuel_tank", "foreign_object"));
 
+
+// The range-mesh plugin computes its points into reused buffers with one laser origin per profile;
+// the points must be the calibration's (Calibration::to_plane, then the profile's pose) and the mesh
+// the one the per-pixel origins of to_points give.
+TEST(SimulatedScan, PerProfileOriginsGiveTheSamePointsAndMesh) {
+  const sim::Simulator simulator(sim::load_scene(std::string(SFC_SCENES_DIR) + "/sedan_exhaust.yaml"), 1);
+  const range::Calibration calibration = simulator.geometry().calibration();
+  const range::ScanPass scan = simulator.simulate_pass(0);
+  const std::size_t width = scan.range.width(), count = 512;
+  range::RangeImage image(width, count, scan.range.no_measurement());
+  std::copy_n(scan.range.codes().begin(), width * count, image.codes().begin());
+  const auto poses = range::ProfilePoses::per_profile({scan.poses.begin(), scan.poses.begin() + count});
+
+  const range::OrganizedPoints per_pixel = range::to_points(image, calibration, poses);
+  OrganizedGrid rows(static_cast<int>(width), static_cast<int>(count));
+  range::to_points(image, calibration, poses, rows.points, rows.valid, rows.sensor_origins);
+  ASSERT_EQ(rows.sensor_origins.size(), count);
+  std::size_t measured = 0;
+  for (std::size_t p = 0; p < count; ++p)
+    for (std::size_t c = 0; c < width; ++c) {
+      const std::size_t i = p * width + c;
+      ASSERT_EQ(rows.valid[i], per_pixel.valid[i]);
+      ASSERT_EQ(rows.sensor_origins[p], per_pixel.origins[i]);
+      const auto xz = image.is_measured(c, p) ? calibration.to_plane(static_cast<int>(c), image.at(c, p)) : std::nullopt;
+      ASSERT_EQ(rows.valid[i] != 0, xz.has_value()) << c << ", " << p;
+      if (!xz) continue;
+      ++measured;
+      const Eigen::Vector3f expected = (scan.poses[p] * Eigen::Vector3d(xz->x(), 0.0, xz->y())).cast<float>();
+      ASSERT_EQ(rows.points[i], expected) << c << ", " << p;
+    }
+  EXPECT_GT(measured, 200000u);
+
+  OrganizedGrid pixels(static_cast<int>(width), static_cast<int>(count));
+  pixels.points = per_pixel.points, pixels.valid = per_pixel.valid, pixels.sensor_origins = per_pixel.origins;
+  const TriangleMesh a = mesh_organized_grid(pixels, testing::brick_mesh_options());
+  const TriangleMesh b = mesh_organized_grid(rows, testing::brick_mesh_options());
+  EXPECT_GT(a.triangle_count(), 400000u);
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.normals, b.normals);
+  EXPECT_EQ(a.triangles, b.triangles);
+}
+
 }  // namespace
 }  // namespace sfc::geometry

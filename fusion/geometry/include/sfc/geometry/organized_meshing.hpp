@@ -22,6 +22,8 @@
 #include "sfc/geometry/organized_grid.hpp"
 #include "sfc/geometry/triangle_mesh.hpp"
 
+#include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,6 +37,44 @@ struct OrganizedMeshOptions {
 
   // Empty when valid; otherwise the Ceres-style message naming the violated constraint.
   std::string check() const;
+};
+
+// The same meshing for a stream of scans (the range-mesh plugin): the mesher keeps its buffers and
+// its last mesh between calls, so images of one size allocate nothing after the first. Results are
+// those of mesh_organized_grid.
+//
+//   sfc::geometry::OrganizedMesher mesher(options);            // throws on bad options
+//   for (const auto& grid : grids) use(mesher.mesh(grid));     // valid until the next call
+class OrganizedMesher {
+ public:
+  explicit OrganizedMesher(const OrganizedMeshOptions& options = {});
+  // Throws std::invalid_argument when grid.check() fails.
+  const TriangleMesh& mesh(const OrganizedGrid& grid, std::vector<int>* vertex_of_pixel = nullptr);
+  // Moves the last mesh out (the next call allocates afresh).
+  TriangleMesh take();
+
+  // The same in two steps, to write the mesh straight into the caller's arrays (a mesh frame's)
+  // rather than into a TriangleMesh: triangulate() says how large they must be, write() fills
+  // them (3 floats per vertex and normal, 3 indices per triangle; std::invalid_argument when the
+  // sizes differ). `grid` must live until write() returns.
+  struct Counts {
+    std::size_t vertices = 0, triangles = 0;
+  };
+  Counts triangulate(const OrganizedGrid& grid);
+  void write(std::span<float> xyz, std::span<float> normals, std::span<std::uint32_t> indices,
+             std::vector<int>* vertex_of_pixel = nullptr) const;
+
+ private:
+  template <class Index>
+  void write_arrays(float* xyz, float* normals, Index* indices, std::vector<int>* vertex_of_pixel) const;
+
+  OrganizedMeshOptions options_;
+  TriangleMesh mesh_;
+  const OrganizedGrid* grid_ = nullptr;
+  std::vector<std::uint8_t> right_ok_, down_ok_;
+  std::vector<int> vmap_;                       // per pixel: its vertex, or -1
+  std::vector<Triangle> triangles_;             // pixel indices
+  std::vector<Eigen::Vector3f> pixel_normals_;  // per pixel: sum of its triangles' normals
 };
 
 // Throws std::invalid_argument when grid.check() or options.check() fails. `vertex_of_pixel`

@@ -55,6 +55,9 @@ struct PartSegmentationOptions {
   float piece_distance = 0.f;
   float piece_angle_deg = 8.f;
   float flat_curvature = 0.f;
+  // Per-region area, centroid, box and mean curvatures; false: only the vertex and face counts
+  // (the segment plugin: its parts frame carries the labels alone). Labels are the same either way.
+  bool region_statistics = true;
   std::string check() const;
 
   static WatershedOptions default_watershed() {
@@ -73,7 +76,7 @@ struct PartSegmentation : Segmentation {
 };
 
 // Throws std::invalid_argument on bad options or an inconsistent mesh. Normals are computed when
-// the mesh has none.
-PartSegmentation segment_parts(const TriangleMesh& mesh, const PartSegmentationOptions& options = {});
+// the mesh has none. Takes a TriangleMesh, or any mesh's arrays in place (MeshArrays).
+PartSegmentation segment_parts(const MeshArrays& mesh, const PartSegmentationOptions& options = {});
 
 }  // namespace sfc::geometry

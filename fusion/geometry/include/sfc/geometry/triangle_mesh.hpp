@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace sfc::geometry {
@@ -38,6 +39,22 @@ struct TriangleMesh {
 
   // The vertices (with normals and vertex labels) as a cloud, e.g. to register two meshes.
   PointCloud to_point_cloud() const;
+};
+
+// The arrays of a mesh, read in place: a TriangleMesh's, or buffers laid out the same way (a mesh
+// frame's: 3 floats per vertex and normal, 3 indices per triangle), so a consumer need not copy them.
+struct MeshArrays {
+  std::span<const Eigen::Vector3f> vertices;
+  std::span<const Triangle> triangles;
+  std::span<const Eigen::Vector3f> normals;  // empty, or one per vertex
+
+  MeshArrays() = default;
+  MeshArrays(const TriangleMesh& m) : vertices(m.vertices), triangles(m.triangles), normals(m.normals) {}  // NOLINT: implicit on purpose
+  std::size_t vertex_count() const noexcept { return vertices.size(); }
+  std::size_t triangle_count() const noexcept { return triangles.size(); }
+  bool has_normals() const noexcept { return !normals.empty(); }
+  // Normals absent or one per vertex, and every index names a vertex.
+  bool is_consistent() const noexcept;
 };
 
 }  // namespace sfc::geometry

@@ -43,4 +43,11 @@ struct OrganizedPoints {
 OrganizedPoints to_points(const RangeImage& image, const Calibration& calibration,
                           const ProfilePoses& poses);
 
+// The same points into caller-owned buffers, reused between images (the range-mesh plugin):
+// `points` and `valid` per pixel, row-major, and one laser origin per profile (a profile's pixels
+// share theirs), which is what sfc::geometry::OrganizedGrid takes as per-row origins. Same checks.
+void to_points(const RangeImage& image, const Calibration& calibration, const ProfilePoses& poses,
+               std::vector<Eigen::Vector3f>& points, std::vector<std::uint8_t>& valid,
+               std::vector<Eigen::Vector3f>& profile_origins);
+
 }  // namespace sfc::range
