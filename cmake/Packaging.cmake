@@ -69,6 +69,9 @@ set(CPACK_COMPONENT_HOST_DESCRIPTION
     "Sensor brick runtime: host, demo plugins, systemd service\n"
     "sfc-brick runs a brick manifest of sensor, fusion and comms plugins, supervises them and\n"
     "reloads transactionally on SIGHUP. Includes the embedded demo brick and its plugins.")
+# The postinst makes the service user with systemd-sysusers, else adduser (Debian policy: a
+# maintainer script's tools must be depended on; a minimal root need not have adduser).
+set(CPACK_DEBIAN_HOST_PACKAGE_DEPENDS "adduser | systemd-sysusers")
 set(CPACK_DEBIAN_HOST_PACKAGE_CONTROL_EXTRA "${_pkg}/debian/postinst;${_pkg}/debian/prerm;${_pkg}/debian/postrm")
 set(CPACK_DEBIAN_HOST_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 
