@@ -32,6 +32,11 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 set(ENV{PKG_CONFIG_SYSROOT_DIR} ${SFC_ARM64_SYSROOT})
 set(ENV{PKG_CONFIG_LIBDIR} ${SFC_ARM64_SYSROOT}/usr/lib/${_sfc_triplet}/pkgconfig:${SFC_ARM64_SYSROOT}/usr/share/pkgconfig)
+# No fused multiply-add contraction: GCC contracts a*b+c by default on aarch64 (x86-64 has no FMA
+# without -march), which moved a few vertices of a simulated scan and flipped a segmentation test;
+# with contraction off both architectures compute the same IEEE results.
+set(CMAKE_C_FLAGS_INIT "-ffp-contract=off")
+set(CMAKE_CXX_FLAGS_INIT "-ffp-contract=off")
 # Shared libraries' own dependencies resolve in the sysroot at link time too.
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-Wl,-rpath-link,${SFC_ARM64_SYSROOT}/usr/lib/${_sfc_triplet}:${SFC_ARM64_SYSROOT}/lib/${_sfc_triplet}")
 set(CMAKE_SHARED_LINKER_FLAGS_INIT ${CMAKE_EXE_LINKER_FLAGS_INIT})
@@ -41,4 +46,12 @@ find_program(SFC_QEMU_AARCH64 NAMES qemu-aarch64 qemu-aarch64-static)
 if(SFC_QEMU_AARCH64)
   # -L: qemu looks up the ELF interpreter and every library in the sysroot first.
   set(CMAKE_CROSSCOMPILING_EMULATOR ${SFC_QEMU_AARCH64} -L ${SFC_ARM64_SYSROOT})
+  # The umockdev tests (tests/sensors/usb) get their preload library from qemu (-E sets it for the
+  # arm64 program only), since their main cannot re-execute itself under qemu-user (the kernel does
+  # not run arm64 programs without binfmt_misc). They run the sysroot's dynamic loader themselves
+  # instead of -L: with -L qemu maps "/" itself to the sysroot, so libudev's openat("/", "sys")
+  # would escape umockdev's emulated /sys and find no devices.
+  set(SFC_UMOCKDEV_TEST_EMULATOR ${SFC_QEMU_AARCH64} -E LD_PRELOAD=libumockdev-preload.so.0
+      ${SFC_ARM64_SYSROOT}/lib/ld-linux-aarch64.so.1
+      --library-path ${SFC_ARM64_SYSROOT}/lib/${_sfc_triplet}:${SFC_ARM64_SYSROOT}/usr/lib/${_sfc_triplet})
 endif()

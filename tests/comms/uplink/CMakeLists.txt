@@ -29,5 +29,12 @@ if(TARGET sfc_usb_emulation AND TARGET sfc_plugin_dose_rate)
     SFC_USB_DEVICES_DIR="${usb_tests}/devices"
     SFC_NCB_MANIFEST="${PROJECT_SOURCE_DIR}/configs/ncb.yaml")
   add_dependencies(test_ncb_brick sfc_plugin_gmc_geiger sfc_plugin_dose_rate sfc_plugin_dds_publisher)
-  gtest_discover_tests(test_ncb_brick TEST_PREFIX "uplink." PROPERTIES LABELS "uplink;e2e" TIMEOUT 120)
+  sfc_umockdev_test_emulator(test_ncb_brick)   # cross builds: tests/sensors/usb
+  # Two labels: gtest_discover_tests splits a list value of PROPERTIES (LABELS "uplink;e2e" became
+  # LABELS uplink, then e2e as a property name), so a script run after the discovered tests are
+  # defined sets them on the list it names.
+  gtest_discover_tests(test_ncb_brick TEST_PREFIX "uplink." TEST_LIST sfc_ncb_brick_tests PROPERTIES TIMEOUT 120)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ncb_brick_labels.cmake
+       "set_tests_properties(\${sfc_ncb_brick_tests} PROPERTIES LABELS \"uplink;e2e\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/ncb_brick_labels.cmake)
 endif()
