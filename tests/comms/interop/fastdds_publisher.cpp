@@ -27,6 +27,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "fastdds_from_idl.hpp"
+#include "fastdds_participant.hpp"
 #include "sent_samples.hpp"
 #include "sfc_reportPubSubTypes.h"
 
@@ -170,30 +171,9 @@ int publish(fdds::DomainParticipant& participant, const Options& options) {
 }
 
 int run(const Options& options) {
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
-  if (!options.profile_file.empty()) {
-    if (!std::filesystem::exists(options.profile_file)) {
-      std::cerr << "sfc_interop_fastdds_publisher: --profile " << options.profile_file << ": no such file\n";
-      return 2;
-    }
-    if (factory->load_XML_profiles_file(options.profile_file) != ReturnCode_t::RETCODE_OK) {
-      std::cerr << "sfc_interop_fastdds_publisher: --profile " << options.profile_file
-                << ": Fast DDS could not load it (its log above says why)\n";
-      return 2;
-    }
-  }
-  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
-  if (!options.profile_file.empty() &&
-      factory->get_participant_qos_from_profile(options.profile_name, qos) != ReturnCode_t::RETCODE_OK) {
-    std::cerr << "sfc_interop_fastdds_publisher: --profile " << options.profile_file << " has no participant profile '"
-              << options.profile_name << "'\n";
-    return 2;
-  }
-  fdds::DomainParticipant* participant = factory->create_participant(options.domain, qos);
-  if (participant == nullptr) {
-    std::cerr << "sfc_interop_fastdds_publisher: cannot create a participant on domain " << options.domain << "\n";
-    return 2;
-  }
+  fdds::DomainParticipant* participant = sfc::interop::create_participant(
+      "sfc_interop_fastdds_publisher", options.domain, options.profile_file, options.profile_name);
+  if (participant == nullptr) return 2;
   int status = 0;
   try {
     status = publish(*participant, options);
@@ -205,7 +185,7 @@ int run(const Options& options) {
     status = 1;
   }
   participant->delete_contained_entities();
-  factory->delete_participant(participant);
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
   return status;
 }
 

@@ -40,7 +40,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include "fastdds_security.hpp"
+#include "fastdds_participant.hpp"
 #include "sample_json.hpp"
 #include "sfc_reportPubSubTypes.h"
 
@@ -192,30 +192,9 @@ int run(const Options& options) {
     out_dir = options.out_dir;
     std::filesystem::create_directories(*out_dir);
   }
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
-  if (!options.profile_file.empty()) {
-    if (!std::filesystem::exists(options.profile_file)) {
-      std::cerr << "sfc_interop_fastdds_subscriber: --profile " << options.profile_file << ": no such file\n";
-      return 2;
-    }
-    if (factory->load_XML_profiles_file(options.profile_file) != ReturnCode_t::RETCODE_OK ||
-        factory->get_participant_qos_from_profile(options.profile_name, qos) != ReturnCode_t::RETCODE_OK) {
-      std::cerr << "sfc_interop_fastdds_subscriber: --profile " << options.profile_file
-                << ": Fast DDS could not load it or its profile '" << options.profile_name
-                << "' (its log above says why)\n";
-      return 2;
-    }
-  }
-  if (options.security.enabled()) options.security.apply(qos);
-  fdds::DomainParticipant* participant = factory->create_participant(options.domain, qos);
-  if (participant == nullptr) {
-    std::cerr << "sfc_interop_fastdds_subscriber: cannot create a participant on domain " << options.domain
-              << (options.profile_file.empty() ? "" : " with profile '" + options.profile_name + "' of " +
-                                                          options.profile_file)
-              << "\n";
-    return 2;
-  }
+  fdds::DomainParticipant* participant = sfc::interop::create_participant(
+      "sfc_interop_fastdds_subscriber", options.domain, options.profile_file, options.profile_name, &options.security);
+  if (participant == nullptr) return 2;
 
   Output out(options.count, out_dir);
   std::vector<std::unique_ptr<fdds::DataReaderListener>> listeners;
@@ -247,7 +226,7 @@ int run(const Options& options) {
   }
   // Readers go before their listeners.
   participant->delete_contained_entities();
-  factory->delete_participant(participant);
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
   return status;
 }
 

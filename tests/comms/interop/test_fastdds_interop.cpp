@@ -4,12 +4,8 @@
 // nothing from a partition it does not read may arrive, and Debian's draco_decoder must decode
 // every Draco blob Fast DDS received to the point, vertex and face counts the samples state.
 #include <gtest/gtest.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <csignal>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -17,6 +13,7 @@
 #include <thread>
 #include <tuple>
 
+#include "child_process.hpp"
 #include "dds_test_environment.hpp"
 #include "draco_decoder.hpp"
 #include "received_json.hpp"
@@ -24,47 +21,19 @@
 #include "sfc/dds/endpoint.hpp"
 #include "temp_directory.hpp"
 
-extern char** environ;
-
 using namespace sfc;
 using namespace std::chrono_literals;
 using interop_test::json;
 
 namespace {
 
-struct Subscriber {
-  pid_t pid = 0;
-  std::filesystem::path out;
-  std::filesystem::path err;
-};
+using interop_test::Child;
+using interop_test::read_file;
+using interop_test::wait_exit;
 
 // Starts the Fast DDS subscriber with `args`, its stdout and stderr in files under `dir`.
-Subscriber start_subscriber(const std::vector<std::string>& args, const std::filesystem::path& dir) {
-  Subscriber s{0, dir / "subscriber.out", dir / "subscriber.err"};
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, s.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, s.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv{const_cast<char*>(SFC_INTEROP_SUBSCRIBER)};
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const int rc = posix_spawn(&s.pid, SFC_INTEROP_SUBSCRIBER, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0)
-    throw std::runtime_error(std::string("cannot start ") + SFC_INTEROP_SUBSCRIBER + ": " + std::strerror(rc));
-  return s;
-}
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// Waits for the subscriber; returns its exit status (-1 if it did not exit normally).
-int wait_exit(const Subscriber& s) {
-  int status = 0;
-  waitpid(s.pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+Child start_subscriber(const std::vector<std::string>& args, const std::filesystem::path& dir) {
+  return interop_test::spawn(SFC_INTEROP_SUBSCRIBER, args, dir, "subscriber");
 }
 
 std::vector<std::string> args_for(dds_domainid_t domain) {
@@ -202,7 +171,7 @@ TEST(InteropFastDds, FastDdsSubscriberDecodesEveryFieldCycloneWrites) {
   args.push_back(std::to_string(sent.count()));
   for (const char* a : {"--timeout", "60", "--out"}) args.emplace_back(a);
   args.push_back((dir.path() / "blobs").string());
-  const Subscriber sub = start_subscriber(args, dir.path());
+  const Child sub = start_subscriber(args, dir.path());
 
   const bool matched = reports.wait_for_readers(1, 30s) && alarms.wait_for_readers(1, 30s) &&
                        health.wait_for_readers(1, 30s) && blobs.wait_for_readers(1, 30s);
@@ -284,7 +253,7 @@ TEST(InteropFastDds, DiscoveryWorksWhenFastDdsStartsFirst) {
   test::TempDirectory dir("sfc-interop-order");
   auto args = args_for(test::unique_domain_id());
   for (const char* a : {"--partition", "nuclear-experts", "--count", "1", "--timeout", "60"}) args.emplace_back(a);
-  const Subscriber sub = start_subscriber(args, dir.path());
+  const Child sub = start_subscriber(args, dir.path());
   std::this_thread::sleep_for(500ms);   // let it bind its ports first
 
   dds::Participant participant(test::loopback_participant());
@@ -308,7 +277,7 @@ TEST(InteropFastDds, SubscriberTimesOutNamingTheCount) {
   // A partition nobody writes to, so a test of another process on the same domain cannot feed it.
   auto args = args_for(test::unique_domain_id());
   for (const char* a : {"--partition", "sfc-interop-nobody", "--count", "2", "--timeout", "1"}) args.emplace_back(a);
-  const Subscriber sub = start_subscriber(args, dir.path());
+  const Child sub = start_subscriber(args, dir.path());
   EXPECT_EQ(wait_exit(sub), 1);
   EXPECT_NE(read_file(sub.err).find("timeout after 1 s: received 0 of 2 samples"), std::string::npos)
       << read_file(sub.err);
@@ -317,7 +286,7 @@ TEST(InteropFastDds, SubscriberTimesOutNamingTheCount) {
 
 TEST(InteropFastDds, SubscriberRefusesAMissingProfile) {
   test::TempDirectory dir("sfc-interop-profile");
-  const Subscriber sub =
+  const Child sub =
       start_subscriber({"--domain", "1", "--profile", (dir.path() / "absent.xml").string()}, dir.path());
   EXPECT_EQ(wait_exit(sub), 2);
   EXPECT_NE(read_file(sub.err).find("absent.xml: no such file"), std::string::npos) << read_file(sub.err);

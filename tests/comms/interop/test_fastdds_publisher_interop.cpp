@@ -4,63 +4,29 @@
 // it does not read, and `sfc listen` (the station tool) must print every report and alarm and write
 // their reconstructions.
 #include <gtest/gtest.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <csignal>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "child_process.hpp"
 #include "dds_test_environment.hpp"
 #include "sent_samples.hpp"
 #include "sfc/dds/endpoint.hpp"
 #include "temp_directory.hpp"
-
-extern char** environ;
 
 using namespace sfc;
 using namespace std::chrono_literals;
 
 namespace {
 
-struct Child {
-  pid_t pid = 0;
-  std::filesystem::path out;
-  std::filesystem::path err;
-};
-
-Child spawn(const char* program, const std::vector<std::string>& args, const std::filesystem::path& dir,
-            const std::string& name) {
-  Child c{0, dir / (name + ".out"), dir / (name + ".err")};
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, c.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, c.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv{const_cast<char*>(program)};
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const int rc = posix_spawn(&c.pid, program, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error(std::string("cannot start ") + program + ": " + std::strerror(rc));
-  return c;
-}
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-int wait_exit(const Child& c) {
-  int status = 0;
-  waitpid(c.pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using interop_test::Child;
+using interop_test::read_file;
+using interop_test::spawn;
+using interop_test::wait_exit;
 
 // Takes from `reader` into `got` (keyed by sequence number) until `want` samples arrived or the
 // deadline passed; a sample Cyclone could not convert is a failure naming why.

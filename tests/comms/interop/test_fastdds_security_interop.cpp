@@ -4,52 +4,28 @@
 // started at the same time, receives nothing. (A secure Fast DDS 2.9 *brick* cannot reach a secure
 // Cyclone 0.10 reader: docs/comms.md, "What was verified".)
 #include <gtest/gtest.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <csignal>
-#include <cstring>
-#include <fstream>
 #include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "child_process.hpp"
 #include "dds_test_environment.hpp"
 #include "pki_fixture.hpp"
 #include "received_json.hpp"
 #include "sample_reports.hpp"
 #include "sfc/dds/endpoint.hpp"
 
-extern char** environ;
-
 using namespace sfc;
 using namespace std::chrono_literals;
 
 namespace {
 
-struct Station {
-  pid_t pid = 0;
-  std::filesystem::path out;
-  std::filesystem::path err;
-};
-
-Station start(const char* program, std::vector<std::string> args, const std::filesystem::path& dir,
-              const std::string& name) {
-  Station s{0, dir / (name + ".out"), dir / (name + ".err")};
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, s.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, s.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv{const_cast<char*>(program)};
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const int rc = posix_spawn(&s.pid, program, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error(std::string("cannot start ") + program + ": " + std::strerror(rc));
-  return s;
-}
+using Station = interop_test::Child;
+using interop_test::read_file;
+using interop_test::wait_exit;
 
 // `args` followed by the six security flags of `who`'s files.
 std::vector<std::string> with_identity(std::vector<std::string> args, const std::filesystem::path& pki,
@@ -65,17 +41,6 @@ std::vector<std::string> with_identity(std::vector<std::string> args, const std:
     args.push_back(file);
   }
   return args;
-}
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-int wait_exit(const Station& s) {
-  int status = 0;
-  waitpid(s.pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::vector<std::string> station_args(dds_domainid_t domain, const std::string& count, const std::string& timeout) {
@@ -95,13 +60,13 @@ TEST(InteropFastDdsSecurity, AuthenticatedFastDdsStationDecryptsWhatASecureCyclo
   dds::Writer<idl::SuperquadricReport> writer(participant, topic, {"operator"});
 
   constexpr int kReports = 3;
-  const Station secure = start(SFC_INTEROP_SUBSCRIBER,
+  const Station secure = interop_test::spawn(SFC_INTEROP_SUBSCRIBER,
                                with_identity(station_args(participant.domain_id(), std::to_string(kReports), "60"),
                                              pki, "operator"),
                                dir.path(), "secure");
   // Without security: it may discover nothing of the brick, and must receive nothing.
   const Station plain =
-      start(SFC_INTEROP_SUBSCRIBER, station_args(participant.domain_id(), "1", "15"), dir.path(), "plain");
+      interop_test::spawn(SFC_INTEROP_SUBSCRIBER, station_args(participant.domain_id(), "1", "15"), dir.path(), "plain");
 
   const bool matched = writer.wait_for_readers(1, 30s);
   if (!matched) kill(secure.pid, SIGTERM);
