@@ -121,8 +121,15 @@ sigkill)
   # A station comes back, and the brick restarts on the same spool.
   listen_bg second operator > /dev/null
   start_brick
-  grep -q "unacknowledged record" "$work/brick.log" || sleep 2
-  grep -q "$stored unacknowledged record" "$work/brick.log" || fail "the restarted brick did not find the $stored stored reports"
+  # The restarted brick says what its spool holds once it has opened it (seconds on a loaded machine).
+  deadline=$(( SECONDS + 60 ))
+  until grep -q "unacknowledged record" "$work/brick.log"; do
+    [ $SECONDS -lt $deadline ] || fail "the restarted brick did not report its spool within 60 s"
+    kill -0 "$brick_pid" 2>/dev/null || fail "the restarted sfc-brick died"
+    sleep 0.5
+  done
+  grep -q "$stored unacknowledged record" "$work/brick.log" ||
+    fail "the restarted brick did not find the $stored stored reports: $(grep 'unacknowledged record' "$work/brick.log")"
   seen=$(cat <(reports first) <(reports second) | sort -n | tail -1)
   deadline=$(( SECONDS + 240 ))
   while [ "$(reports second | sort -n | tail -1)" -lt $(( seen + 3 )) ] 2>/dev/null; do
