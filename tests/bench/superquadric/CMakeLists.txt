@@ -8,4 +8,4 @@ endif()
 
 # The brick's fit stage on recorded part sets (x y z label text), single-threaded CPU time.
 add_executable(sfc-bench-superquadric-parts parts_benchmark.cpp)
-target_link_libraries(sfc-bench-superquadric-parts PRIVATE sfc::superquadric)
+target_link_libraries(sfc-bench-superquadric-parts PRIVATE sfc::superquadric sfc::geometry)

@@ -5,8 +5,11 @@
 //
 //   sfc-bench-superquadric-parts [--repeat 3] [--deform none|taper|bend|all] [--threads 1] FILE...
 //
-// FILE: whitespace text, one point per line: x y z label (label < 0: unassigned, skipped).
-// Prints per file the parts, their points and fit times, and the image's total; then the mean.
+// FILE: a PLY with a `label` vertex property (what `sfc segment` writes), or whitespace text, one
+// point per line: x y z label (label < 0: unassigned, skipped). Prints per file the parts, their
+// points and fit times, and the image's total; then the mean. A part set from the simulator:
+//   sfc scan configs/scenes/sedan_exhaust.yaml --passes 1 -o scan && sfc mesh scan -o mesh.ply &&
+//   sfc segment mesh.ply -o parts.ply && sfc bench-superquadric-parts parts.ply
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
@@ -15,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "sfc/geometry/point_io.hpp"
 #include "sfc/superquadric/multi_part.hpp"
 
 namespace sq = sfc::superquadric;
@@ -27,8 +31,26 @@ double process_cpu_ms() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+// A labeled PLY through the geometry library's reader (the one `sfc fit` uses).
+std::string read_labeled_ply(const std::string& file, std::vector<Eigen::Vector3d>& points, std::vector<int>& labels) {
+  sfc::geometry::PointCloud cloud;
+  try {
+    cloud = sfc::geometry::read_points(file);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  if (!cloud.has_labels()) return file + ": no 'label' vertex property (sfc segment writes one)";
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (cloud.labels[i] < 0) continue;
+    points.push_back(cloud.positions[i].cast<double>());
+    labels.push_back(cloud.labels[i]);
+  }
+  return {};
+}
+
 // Empty on success, else what is wrong and where.
 std::string read_parts(const std::string& file, std::vector<Eigen::Vector3d>& points, std::vector<int>& labels) {
+  if (file.size() > 4 && file.compare(file.size() - 4, 4, ".ply") == 0) return read_labeled_ply(file, points, labels);
   std::ifstream in(file);
   if (!in) return file + ": cannot open";
   std::string line;
