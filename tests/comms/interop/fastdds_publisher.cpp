@@ -11,7 +11,6 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <string>
 #include <thread>
