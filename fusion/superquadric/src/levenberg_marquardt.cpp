@@ -88,16 +88,17 @@ SolveOutcome levenberg_marquardt(Problem& problem, const Parameters& start, Outl
   clamp_to_bounds(problem, p);
   const auto active = problem.active();
   const int n = static_cast<int>(active.size());
-  // Radial residuals of the points at p: the E-step and the error threshold reuse those of the
-  // accepted trial step instead of evaluating the model again (with the radial cost they are the
-  // same numbers).
+  // One linearization per trial step: if the step is taken, the next iteration's E-step (with the
+  // radial cost, the residuals are the radial ones) and normal equations reuse it.
   const bool reuse = problem.cost == Cost::kRadial;
-  std::vector<double> at_p, at_trial;
-  bool have_at_p = false;
+  const int point_count = static_cast<int>(problem.points.size());
+  Linearization at_p, at_trial;
+  linearize(problem, p, at_p);
+  std::vector<double> radial;
   auto radial_at_p = [&]() -> const std::vector<double>& {
-    if (!have_at_p) radial_residuals(problem, p, at_p);
-    have_at_p = true;
-    return at_p;
+    if (reuse) radial.assign(at_p.residuals.data(), at_p.residuals.data() + point_count);
+    else radial_residuals(problem, p, radial);
+    return radial;
   };
   NormalMatrix h, a;
   NormalVector g, delta;
@@ -105,7 +106,7 @@ SolveOutcome levenberg_marquardt(Problem& problem, const Parameters& start, Outl
   int small_steps = 0;
   for (int it = 0; it < control.max_iterations; ++it) {
     if (outliers.enabled) update_weights(problem, p, radial_at_p(), outliers);
-    const double cost = normal_equations(problem, p, h, g);
+    const double cost = normal_equations(problem, at_p, h, g);
     const double diag_floor = 1e-9 * std::max(1e-300, h.diagonal().maxCoeff());
     bool accepted = false;
     double step_norm = 0;
@@ -136,13 +137,13 @@ SolveOutcome levenberg_marquardt(Problem& problem, const Parameters& start, Outl
       }
       Parameters trial = retract(p, full);
       clamp_to_bounds(problem, trial);
-      const double trial_cost = evaluate_cost(problem, trial, reuse ? &at_trial : nullptr);
+      linearize(problem, trial, at_trial);
+      const double trial_cost = weighted_cost(problem, at_trial);
       if (trial_cost < cost) {
         step_norm = full.norm();
         p = trial;
         out.cost = trial_cost;
-        if (reuse) at_p.swap(at_trial);
-        have_at_p = reuse;
+        std::swap(at_p, at_trial);
         lambda = std::max(lambda / 3, 1e-9);
         accepted = true;
       } else {
@@ -177,7 +178,7 @@ SolveOutcome levenberg_marquardt(Problem& problem, const Parameters& start, Outl
       break;
     }
   }
-  if (out.iterations == 0) out.cost = evaluate_cost(problem, p);
+  if (out.iterations == 0) out.cost = weighted_cost(problem, at_p);
   return out;
 }
 

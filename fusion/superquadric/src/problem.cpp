@@ -33,6 +33,7 @@ T free_space_residual(const LocalModel<T>& m, const Vec3<T>& c, Cost cost) {
 }
 
 template <int N>
+// Unweighted residuals and rows through Dual<N>: the automatic reference for the hand-derived rows.
 void jacobian_n(const Problem& problem, const Parameters& p, const std::vector<int>& active, Eigen::VectorXd& r,
                 Eigen::MatrixXd& j) {
   using D = Dual<N>;
@@ -47,15 +48,13 @@ void jacobian_n(const Problem& problem, const Parameters& p, const std::vector<i
   j.resize(problem.residual_count(), N);
   for (int i = 0; i < n; ++i) {
     const D res = residual_of(m, local_to_canonical(m, r0, problem.points[i]), problem.cost);
-    const double s = std::sqrt(problem.weights[i]);
-    r[i] = s * res.v;
-    j.row(i) = s * res.g.transpose();
+    r[i] = res.v;
+    j.row(i) = res.g.transpose();
   }
-  const double s = std::sqrt(problem.free_space_weight);
   for (std::size_t i = 0; i < problem.free_space.size(); ++i) {
     const D res = free_space_residual(m, local_to_canonical(m, r0, problem.free_space[i]), problem.cost);
-    r[n + i] = s * res.v;
-    j.row(n + i) = s * res.g.transpose();
+    r[n + i] = res.v;
+    j.row(n + i) = res.g.transpose();
   }
 }
 
@@ -309,91 +308,22 @@ double evaluate_cost(const Problem& problem, const Parameters& p, std::vector<do
   return cost + problem.free_space_weight * free;
 }
 
-void evaluate_jacobian(const Problem& problem, const Parameters& p, Eigen::VectorXd& r, Eigen::MatrixXd& j) {
-  const auto active = problem.active();
-  if (undeformed(problem, p)) {
-    const Eigen::Matrix3d r0 = p.rotation_matrix();
-    const int n = static_cast<int>(problem.points.size());
-    r.resize(problem.residual_count());
-    j.resize(problem.residual_count(), 11);
-    double g[kLocalCount];
-    const bool normal = problem.normal_scaled && problem.cost == Cost::kRadial;
-    auto row = [&](const Eigen::Vector3d& x) {
-      return normal ? analytic_row_normal(p, r0, x, g) : analytic_row(p, r0, x, problem.cost, g);
-    };
-    for (int i = 0; i < n; ++i) {
-      const double s = std::sqrt(problem.weights[i]);
-      r[i] = s * row(problem.points[i]);
-      for (int k = 0; k < 11; ++k) j(i, k) = s * g[k];
-    }
-    const double s = std::sqrt(problem.free_space_weight);
-    for (std::size_t i = 0; i < problem.free_space.size(); ++i) {
-      const double v = row(problem.free_space[i]);
-      r[n + i] = v < 0 ? s * v : 0;
-      for (int k = 0; k < 11; ++k) j(n + i, k) = v < 0 ? s * g[k] : 0;
-    }
-    return;
-  }
-  switch (active.size()) {
-    case 11: return jacobian_n<11>(problem, p, active, r, j);
-    case 13: return jacobian_n<13>(problem, p, active, r, j);
-    case 15: return jacobian_n<15>(problem, p, active, r, j);
-  }
-  assert(false && "unexpected number of free parameters");
-}
-
-namespace {
-
-template <int N>
-double normal_equations_n(const Problem& problem, const Parameters& p, const std::vector<int>& active,
-                          NormalMatrix& jtj, NormalVector& jtr) {
-  using D = Dual<N>;
-  LocalModel<D> m = constant_model<D>(p);
-  set_flags(m, problem, p);
-  D* slots[kLocalCount] = {&m.a1, &m.a2, &m.a3, &m.e1, &m.e2, &m.wx, &m.wy, &m.wz,
-                           &m.tx, &m.ty, &m.tz, &m.kx, &m.ky, &m.bx, &m.by};
-  for (int k = 0; k < N; ++k) slots[active[k]]->g[k] = 1;
-  const Eigen::Matrix3d r0 = p.rotation_matrix();
-  Eigen::Matrix<double, N, N> h = Eigen::Matrix<double, N, N>::Zero();
-  Eigen::Matrix<double, N, 1> b = Eigen::Matrix<double, N, 1>::Zero();
-  double cost = 0;
-  for (std::size_t i = 0; i < problem.points.size(); ++i) {
-    const D res = residual_of(m, local_to_canonical(m, r0, problem.points[i]), problem.cost);
-    const double w = problem.weights[i];
-    h.template selfadjointView<Eigen::Upper>().rankUpdate(res.g, w);
-    b += (w * res.v) * res.g;
-    cost += w * res.v * res.v;
-  }
-  for (const auto& q : problem.free_space) {
-    const D res = free_space_residual(m, local_to_canonical(m, r0, q), problem.cost);
-    if (res.v == 0) continue;
-    const double w = problem.free_space_weight;
-    h.template selfadjointView<Eigen::Upper>().rankUpdate(res.g, w);
-    b += (w * res.v) * res.g;
-    cost += w * res.v * res.v;
-  }
-  jtj = h.template selfadjointView<Eigen::Upper>();
-  jtr = b;
-  return cost;
-}
-
-}  // namespace
-
-double normal_equations(const Problem& problem, const Parameters& p, NormalMatrix& jtj, NormalVector& jtr) {
-  const auto active = problem.active();
+void linearize(const Problem& problem, const Parameters& p, Linearization& out) {
+  const int n = static_cast<int>(problem.points.size());
+  const int m = problem.residual_count();
   const bool plain = undeformed(problem, p);
   const bool normal = problem.normal_scaled && problem.cost == Cost::kRadial;
+  const auto active = problem.active();
   if (!plain && normal) {
     // The normal-scaled residual of a deformed model has no hand-derived row: automatic.
     switch (active.size()) {
-      case 11: return normal_equations_n<11>(problem, p, active, jtj, jtr);
-      case 13: return normal_equations_n<13>(problem, p, active, jtj, jtr);
-      case 15: return normal_equations_n<15>(problem, p, active, jtj, jtr);
+      case 11: jacobian_n<11>(problem, p, active, out.residuals, out.rows); break;
+      case 13: jacobian_n<13>(problem, p, active, out.residuals, out.rows); break;
+      case 15: jacobian_n<15>(problem, p, active, out.residuals, out.rows); break;
+      default: assert(false && "unexpected number of free parameters");
     }
-    assert(false && "unexpected number of free parameters");
+    return;
   }
-  // Hand-derived rows (scaled by sqrt(w)) into an n x k block, then one blocked product for
-  // J^T J: several times cheaper than per-row rank updates.
   const Eigen::Matrix3d r0 = p.rotation_matrix();
   DeformedModel dm;
   if (!plain) {
@@ -405,46 +335,88 @@ double normal_equations(const Problem& problem, const Parameters& p, NormalMatri
     dm.bx = b.x();
     dm.by = b.y();
   }
+  // An undeformed row has the 11 leading local coordinates; a deformed one picks the active ones.
   const int k_count = plain ? 11 : static_cast<int>(active.size());
-  // Fixed 11 columns for undeformed models (the common case: Eigen's fixed-width product is
-  // the cheaper one), dynamic for 13 or 15.
-  thread_local Eigen::Matrix<double, Eigen::Dynamic, 11> rows11;
-  thread_local Eigen::MatrixXd rows_n;
-  thread_local Eigen::VectorXd values;
-  if (plain) rows11.resize(problem.residual_count(), 11);
-  else rows_n.resize(problem.residual_count(), k_count);
-  values.resize(problem.residual_count());
+  out.residuals.resize(m);
+  out.rows.resize(m, k_count);
   double g[kLocalCount];
-  int used = 0;
   auto row = [&](const Eigen::Vector3d& x) {
     if (!plain) return deformed_row(p, r0, dm, x, problem.cost, g);
     return normal ? analytic_row_normal(p, r0, x, g) : analytic_row(p, r0, x, problem.cost, g);
   };
-  auto add = [&](double r, double w) {
-    const double s = std::sqrt(w);
+  auto store = [&](int i, double r) {
+    out.residuals[i] = r;
     if (plain) {
-      for (int k = 0; k < 11; ++k) rows11(used, k) = s * g[k];
+      for (int k = 0; k < 11; ++k) out.rows(i, k) = g[k];
     } else {
-      for (int k = 0; k < k_count; ++k) rows_n(used, k) = s * g[active[k]];
+      for (int k = 0; k < k_count; ++k) out.rows(i, k) = g[active[k]];
     }
-    values[used++] = s * r;
   };
-  for (std::size_t i = 0; i < problem.points.size(); ++i) add(row(problem.points[i]), problem.weights[i]);
-  for (const auto& q : problem.free_space) {
-    const double r = row(q);
-    if (r < 0) add(r, problem.free_space_weight);
+  for (int i = 0; i < n; ++i) store(i, row(problem.points[i]));
+  for (std::size_t i = 0; i < problem.free_space.size(); ++i) {
+    // Only a sample inside the model costs anything.
+    const double r = row(problem.free_space[i]);
+    if (r < 0) {
+      store(n + static_cast<int>(i), r);
+    } else {
+      out.residuals[n + i] = 0;
+      out.rows.row(n + i).setZero();
+    }
   }
-  jtj.resize(k_count, k_count);
-  if (plain) {
-    const auto j = rows11.topRows(used);
+}
+
+namespace {
+
+// sqrt of each residual's weight: EM responsibilities for points, the free-space weight after.
+void residual_scales(const Problem& problem, Eigen::VectorXd& s) {
+  const int n = static_cast<int>(problem.points.size());
+  s.resize(problem.residual_count());
+  for (int i = 0; i < n; ++i) s[i] = std::sqrt(problem.weights[i]);
+  s.tail(problem.free_space.size()).setConstant(std::sqrt(problem.free_space_weight));
+}
+
+}  // namespace
+
+double weighted_cost(const Problem& problem, const Linearization& lin) {
+  const int n = static_cast<int>(problem.points.size());
+  double cost = 0;
+  for (int i = 0; i < n; ++i) cost += problem.weights[i] * lin.residuals[i] * lin.residuals[i];
+  return cost + problem.free_space_weight * lin.residuals.tail(problem.free_space.size()).squaredNorm();
+}
+
+double normal_equations(const Problem& problem, const Linearization& lin, NormalMatrix& jtj, NormalVector& jtr) {
+  thread_local Eigen::VectorXd scale, values;
+  thread_local Eigen::MatrixXd scaled;
+  residual_scales(problem, scale);
+  values = scale.cwiseProduct(lin.residuals);
+  scaled = lin.rows.array().colwise() * scale.array();
+  const int k = static_cast<int>(lin.rows.cols());
+  jtj.resize(k, k);
+  if (k == 11) {
+    // Fixed width for undeformed models (the common case): Eigen's cheaper product.
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 11>> j(scaled.data(), scaled.rows(), 11);
     jtj.noalias() = j.transpose() * j;
-    jtr.noalias() = j.transpose() * values.head(used);
+    jtr.noalias() = j.transpose() * values;
   } else {
-    const auto j = rows_n.topRows(used);
-    jtj.noalias() = j.transpose() * j;
-    jtr.noalias() = j.transpose() * values.head(used);
+    jtj.noalias() = scaled.transpose() * scaled;
+    jtr.noalias() = scaled.transpose() * values;
   }
-  return values.head(used).squaredNorm();
+  return values.squaredNorm();
+}
+
+double normal_equations(const Problem& problem, const Parameters& p, NormalMatrix& jtj, NormalVector& jtr) {
+  thread_local Linearization lin;
+  linearize(problem, p, lin);
+  return normal_equations(problem, lin, jtj, jtr);
+}
+
+void evaluate_jacobian(const Problem& problem, const Parameters& p, Eigen::VectorXd& r, Eigen::MatrixXd& j) {
+  Linearization lin;
+  linearize(problem, p, lin);
+  Eigen::VectorXd scale;
+  residual_scales(problem, scale);
+  r = scale.cwiseProduct(lin.residuals);
+  j = lin.rows.array().colwise() * scale.array();
 }
 
 void radial_residuals(const Problem& problem, const Parameters& p, std::vector<double>& out) {

@@ -35,11 +35,23 @@ struct Problem {
 /// point (not the free-space samples), which the next E-step can reuse.
 double evaluate_cost(const Problem& problem, const Parameters& params, std::vector<double>* residuals = nullptr);
 
-// Normal equations of at most 15 unknowns, without heap allocation.
+/// The residuals at one parameter set and their derivatives, unweighted: points first, then the
+/// free-space samples (zero, with a zero row, where a sample is outside the model). A solver
+/// linearizes each trial step once: its cost under any weights, and if the step is taken, the
+/// next normal equations after the E-step, come from the same evaluation.
+struct Linearization {
+  Eigen::VectorXd residuals;
+  Eigen::MatrixXd rows;  // one per residual, in the active local coordinates (11 when undeformed)
+};
+void linearize(const Problem& problem, const Parameters& params, Linearization& out);
+/// Sum of the squared residuals under the problem's current weights.
+double weighted_cost(const Problem& problem, const Linearization& lin);
+
+// Normal equations of at most 15 unknowns.
 using NormalMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kLocalCount, kLocalCount>;
 using NormalVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kLocalCount, 1>;
-/// J^T J and J^T r of the weighted residuals in the active local coordinates, accumulated row by
-/// row (J is never stored); returns the weighted cost.
+/// J^T W J and J^T W r under the problem's current weights; returns the weighted cost.
+double normal_equations(const Problem& problem, const Linearization& lin, NormalMatrix& jtj, NormalVector& jtr);
 double normal_equations(const Problem& problem, const Parameters& params, NormalMatrix& jtj, NormalVector& jtr);
 /// Weighted residuals r (sqrt(w) r_i) and Jacobian in the active local coordinates.
 void evaluate_jacobian(const Problem& problem, const Parameters& params, Eigen::VectorXd& r, Eigen::MatrixXd& j);
