@@ -27,6 +27,11 @@ constexpr std::size_t kCoarsePoints = 160;
 constexpr int kPolishIterations = 8;
 // RMS of the best residuals (the score) below this fraction of the part's size: an exact fit.
 constexpr double kExactFit = 1e-3;
+// The dense core: points whose mean distance to their 8 nearest neighbours is at most this many
+// times the median one. On the 40 % outlier benchmark (300 trials) 1.6 kept the most fits right
+// (seed 2026: 1.2 92 %, 1.4 91 %, 1.6 94 %, 2 89 %, 3 83 %; seed 7: 1.6 88 %, 2 86 %); the views
+// without outliers change little from 2 down to 1.6 and lose a few % below, as patch borders thin.
+constexpr double kDenseFactor = 1.6;
 
 std::size_t free_parameter_count(Deformation d) {
   return d == Deformation::kNone ? 11 : d == Deformation::kAll ? 15 : 13;
@@ -126,13 +131,16 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
   if (auto error = options.validate(); !error.empty()) throw FitError(error);
   check_points(points, options);
 
-  // With the outlier model on, initialise from the dense core of the cloud only: scattered
-  // outliers would otherwise size and orient every start.
+  // With the outlier model on, fit the dense core of the cloud only, and let EM deal with what
+  // remains: scattered outliers would otherwise size and orient every start, and those near
+  // where an unseen side of the part would be pull it outwards (the true shape, fitted from
+  // itself on all points, fell short of the 40 % outlier benchmark in 6 % of trials, on the core
+  // in 3 %; the whole fit went from 77 % to 89 % of 300 trials).
   std::vector<Eigen::Vector3d> core;
   std::span<const Eigen::Vector3d> init_points = points;
   if (options.robust) {
     const auto sample_for_density = subsample(points, 2 * static_cast<std::size_t>(options.max_points), options.seed + 7);
-    for (std::size_t i : detail::dense_points(sample_for_density)) core.push_back(sample_for_density[i]);
+    for (std::size_t i : detail::dense_points(sample_for_density, 8, kDenseFactor)) core.push_back(sample_for_density[i]);
     if (core.size() >= free_parameter_count(options.deformation)) init_points = core;
   }
   const detail::PrincipalFrame frame = detail::principal_frame(init_points);
@@ -151,7 +159,7 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
   problem.normal_scaled = options.normal_scaled && options.deformation == Deformation::kNone;
   problem.bounds.min_size = 1e-3 * scale;
   problem.bounds.max_size = 4 * scale;
-  const auto sample = subsample(points, options.max_points, options.seed);
+  const auto sample = subsample(init_points, options.max_points, options.seed);
 
   detail::OutlierModel outliers;
   outliers.enabled = options.robust;
