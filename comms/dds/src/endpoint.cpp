@@ -118,6 +118,20 @@ dds_entity_t create_data_waitset(dds_entity_t participant, dds_entity_t reader, 
   return waitset;
 }
 
+void set_data_listener(dds_entity_t reader, void (*fn)(dds_entity_t, void*), void* arg, const std::string& subject) {
+  if (fn == nullptr) {
+    // Cyclone waits for a listener call in progress before this returns.
+    check(dds_set_listener(reader, nullptr), "dds_set_listener", subject);
+    return;
+  }
+  dds_listener_t* listener = dds_create_listener(nullptr);
+  // reset_on_invoke: each arrival after a call triggers the next call.
+  dds_lset_data_available_arg(listener, fn, arg, true);
+  const dds_return_t rc = dds_set_listener(reader, listener);
+  dds_delete_listener(listener);
+  check(rc, "dds_set_listener", subject);
+}
+
 bool wait_for_data(dds_entity_t waitset, std::chrono::milliseconds timeout, const std::string& subject) {
   const dds_return_t n = dds_waitset_wait(waitset, nullptr, 0, DDS_MSECS(timeout.count()));
   check(n, "dds_waitset_wait", subject);

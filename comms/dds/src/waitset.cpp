@@ -1,5 +1,7 @@
 #include "sfc/dds/waitset.hpp"
 
+#include <algorithm>
+
 namespace sfc::dds {
 
 WaitSet::WaitSet(const Participant& participant)
@@ -19,12 +21,21 @@ void WaitSet::attach(dds_entity_t reader, const std::string& subject) {
   if (rc < 0) dds_delete(condition);
   check(rc, "dds_waitset_attach", subject);
   conditions_.push_back(condition);
+  ready_.resize(conditions_.size());   // room for every attached reader in wait()'s answer
 }
 
 bool WaitSet::wait(std::chrono::milliseconds timeout) {
-  const dds_return_t n = dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(timeout.count()));
+  ready_count_ = 0;
+  const dds_return_t n = dds_waitset_wait(waitset_, ready_.empty() ? nullptr : ready_.data(), ready_.size(),
+                                          DDS_MSECS(timeout.count()));
   check(n, "dds_waitset_wait", "waitset");
+  ready_count_ = std::min(static_cast<std::size_t>(n), ready_.size());
   return n > 0;
+}
+
+bool WaitSet::is_ready(dds_entity_t reader) const {
+  const auto end = ready_.begin() + static_cast<std::ptrdiff_t>(ready_count_);
+  return std::find(ready_.begin(), end, static_cast<dds_attach_t>(reader)) != end;
 }
 
 }  // namespace sfc::dds

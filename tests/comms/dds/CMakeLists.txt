@@ -7,7 +7,7 @@ target_link_libraries(test_dds_peer_publisher PRIVATE sfc::dds)
 target_include_directories(test_dds_peer_publisher PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../idl/support)
 
 add_executable(test_dds_endpoints test_partitions.cpp test_durability.cpp test_errors.cpp test_cross_process.cpp
-  test_take_reuse.cpp)
+  test_take_reuse.cpp test_notify.cpp)
 target_link_libraries(test_dds_endpoints PRIVATE sfc::dds GTest::gtest_main)
 target_include_directories(test_dds_endpoints PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../idl/support)
 target_compile_definitions(test_dds_endpoints PRIVATE

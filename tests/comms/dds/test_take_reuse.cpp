@@ -101,10 +101,15 @@ TEST(DdsWaitSet, WakesForWhicheverAttachedReaderHasData) {
   dds::WaitSet waitset(participant);
   waitset.attach(report_reader);
   waitset.attach(blob_reader);
+  EXPECT_FALSE(waitset.ready(report_reader));   // no wait yet
   EXPECT_FALSE(waitset.wait(100ms));
+  EXPECT_FALSE(waitset.ready(report_reader));
+  EXPECT_FALSE(waitset.ready(blob_reader));
 
   blob_writer.write(test::sample_blob(1, 50'000));
   ASSERT_TRUE(waitset.wait(5s));
+  EXPECT_TRUE(waitset.ready(blob_reader));
+  EXPECT_FALSE(waitset.ready(report_reader));
   std::vector<dds::TakenSample<idl::GeometryBlob>> got_blobs;
   std::vector<dds::TakenSample<Report>> got_reports;
   EXPECT_EQ(report_reader.take(got_reports), 0U);
@@ -114,7 +119,45 @@ TEST(DdsWaitSet, WakesForWhicheverAttachedReaderHasData) {
 
   report_writer.write(test::sample_report(9));
   ASSERT_TRUE(waitset.wait(5s));
+  EXPECT_TRUE(waitset.ready(report_reader));
+  EXPECT_FALSE(waitset.ready(blob_reader));
   ASSERT_EQ(report_reader.take(got_reports), 1U);
   EXPECT_EQ(got_reports[0].value->sequence_number, 9U);
   EXPECT_FALSE(waitset.wait(100ms));
+  EXPECT_FALSE(waitset.ready(report_reader));   // a wait that timed out clears the answer
+}
+
+TEST(DdsWaitSet, ReadyNamesEveryReaderWithDataAndOnlyThose) {
+  dds::Participant participant(test::loopback_participant());
+  dds::Topic<Report> reports(participant);
+  dds::Topic<idl::GeometryBlob> blobs(participant);
+  dds::Writer<Report> report_writer(participant, reports, {"operator"}, kKeepAll);
+  dds::Writer<idl::GeometryBlob> blob_writer(participant, blobs, {"operator"}, kKeepAll);
+  dds::Reader<Report> report_reader(participant, reports, {"operator"}, kKeepAll);
+  dds::Reader<Report> archive_reader(participant, reports, {"archive"}, kKeepAll);   // never gets data
+  dds::Reader<idl::GeometryBlob> blob_reader(participant, blobs, {"operator"}, kKeepAll);
+  ASSERT_TRUE(report_writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(blob_writer.wait_for_readers(1, 5s));
+  dds::WaitSet waitset(participant);
+  waitset.attach(report_reader);
+  waitset.attach(archive_reader);
+  waitset.attach(blob_reader);
+
+  report_writer.write(test::sample_report(1));
+  blob_writer.write(test::sample_blob(1, 1'000));
+  // Both may arrive a little apart: wait until both readers are named, at most 5 s.
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (std::chrono::steady_clock::now() < deadline &&
+         !(waitset.wait(1s) && waitset.ready(report_reader) && waitset.ready(blob_reader))) {
+  }
+  EXPECT_TRUE(waitset.ready(report_reader));
+  EXPECT_TRUE(waitset.ready(blob_reader));
+  EXPECT_FALSE(waitset.ready(archive_reader));
+
+  // Taking one reader's samples drops it from the next answer; the other stays until taken.
+  std::vector<dds::TakenSample<Report>> got_reports;
+  ASSERT_EQ(report_reader.take(got_reports), 1U);
+  ASSERT_TRUE(waitset.wait(1s));
+  EXPECT_FALSE(waitset.ready(report_reader));
+  EXPECT_TRUE(waitset.ready(blob_reader));
 }

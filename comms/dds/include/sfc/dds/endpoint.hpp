@@ -21,13 +21,16 @@
 // serialized samples (dds_takecdr, no copy), deserializes each into one C struct the Reader keeps
 // (Cyclone reuses its strings and sequences) and copies that into the caller's values, and
 // take(out) reuses out's values and their storage. The caller's thread does the wait and the take:
-// no thread of ours sits between Cyclone's receive thread and the caller.
+// no thread of ours sits between Cyclone's receive thread and the caller. Or, with on_data(), no
+// waiting thread at all: Cyclone's receive thread calls the caller's function as samples arrive.
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -60,6 +63,8 @@ bool wait_for_acks(dds_entity_t writer, std::chrono::milliseconds timeout, const
 void write(dds_entity_t writer, const void* sample, const std::string& subject);
 bool wait_for_data(dds_entity_t waitset, std::chrono::milliseconds timeout, const std::string& subject);
 dds_entity_t create_data_waitset(dds_entity_t participant, dds_entity_t reader, const std::string& subject);
+// Installs (fn != nullptr) or removes a DATA_AVAILABLE listener; removing waits for a running call.
+void set_data_listener(dds_entity_t reader, void (*fn)(dds_entity_t, void*), void* arg, const std::string& subject);
 std::string describe(const char* topic_name, const std::vector<std::string>& partitions);
 }  // namespace detail
 
@@ -139,6 +144,7 @@ class Reader {
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
   ~Reader() {
+    if (notify_) dds_set_listener(handle_, nullptr);   // waits for a running call; must not throw here
     dds_delete(waitset_);
     dds_delete(dds_get_parent(handle_));
   }
@@ -179,6 +185,27 @@ class Reader {
     return taken;
   }
 
+  // Calls `notify` each time samples arrive, from the thread that delivers them (Cyclone's
+  // receive thread; for a writer in this process, the writing thread), instead of a thread waiting
+  // in wait(): one thread hand-off less per sample (on loopback ddsperf's listener mode takes
+  // 4.5-7 us a hop where its waitset mode takes 8.2 us). `notify` should take() what it needs and
+  // return soon: while it runs, that thread delivers nothing else. It may write (an echo does);
+  // it must not destroy this Reader. An exception it throws is caught (Cyclone's thread must not
+  // unwind) and counted in notify_failures(). Samples held before on_data() are not announced:
+  // take() them after it returns. Replaces an earlier function; the Reader removes it before it goes.
+  void on_data(std::function<void()> notify) {
+    stop_notifications();
+    notify_ = std::make_unique<std::function<void()>>(std::move(notify));
+    detail::set_data_listener(handle_, &Reader::data_available, this, subject_);
+  }
+  // Removes the on_data() function; returns after a call in progress has finished.
+  void stop_notifications() {
+    if (!notify_) return;
+    detail::set_data_listener(handle_, nullptr, nullptr, subject_);
+    notify_.reset();
+  }
+  std::uint64_t notify_failures() const { return notify_failures_.load(); }
+
   std::uint32_t matched_writers() const { return detail::matched_publications(handle_); }
   bool wait_for_writers(std::uint32_t count, std::chrono::milliseconds timeout) const {
     return detail::wait_until(timeout, &detail::matched_publications, handle_, count);
@@ -200,6 +227,15 @@ class Reader {
         if (serdata[i] != nullptr) ddsi_serdata_unref(serdata[i]);
     }
   };
+
+  static void data_available(dds_entity_t, void* self) {
+    auto* reader = static_cast<Reader*>(self);
+    try {
+      (*reader->notify_)();
+    } catch (...) {
+      ++reader->notify_failures_;
+    }
+  }
 
   void convert(const ddsi_serdata& serdata, TakenSample<T>& sample) {
     if (!wire_) {
@@ -228,6 +264,8 @@ class Reader {
   std::vector<ddsi_serdata*> serdata_;      // kept across takes
   std::vector<dds_sample_info_t> infos_;
   std::unique_ptr<Wire, WireDeleter> wire_;   // the C struct samples are deserialized into, reused
+  std::unique_ptr<std::function<void()>> notify_;   // on_data()'s function, called by Cyclone
+  std::atomic<std::uint64_t> notify_failures_{0};
 };
 
 }  // namespace sfc::dds

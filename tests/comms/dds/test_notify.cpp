@@ -1,0 +1,152 @@
+// Reader::on_data: samples announced by Cyclone as they arrive, taken in the callback; a throwing
+// callback; stop_notifications; and a publisher in another process (the receive-thread path).
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "dds_test_environment.hpp"
+#include "sample_reports.hpp"
+#include "sfc/dds/endpoint.hpp"
+
+extern char** environ;
+
+using namespace sfc;
+using namespace std::chrono_literals;
+using Report = idl::SuperquadricReport;
+
+namespace {
+
+const dds::QosOptions kKeepAll{.transient_local = false, .history_depth = 0};
+
+// What the callback saw, shared with the test's thread.
+struct Seen {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<std::uint64_t> sequences;
+  int calls = 0;
+  std::thread::id thread;
+
+  void take_from(dds::Reader<Report>& reader, std::vector<dds::TakenSample<Report>>& out) {
+    reader.take(out);
+    const std::lock_guard lock(mutex);
+    ++calls;
+    thread = std::this_thread::get_id();
+    for (const auto& s : out)
+      if (s.value) sequences.push_back(s.value->sequence_number);
+    changed.notify_all();
+  }
+  // Waits up to 5 s for `done` (called under the lock).
+  template <class Done>
+  bool wait_for(Done&& done) {
+    std::unique_lock lock(mutex);
+    return changed.wait_for(lock, 5s, [&] { return done(); });
+  }
+};
+
+}  // namespace
+
+TEST(DdsNotify, EverySampleIsAnnouncedAndTakenInTheCallback) {
+  dds::Participant participant(test::loopback_participant());
+  dds::Topic<Report> topic(participant);
+  dds::Writer<Report> writer(participant, topic, {"operator"}, kKeepAll);
+  dds::Reader<Report> reader(participant, topic, {"operator"}, kKeepAll);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  Seen seen;
+  std::vector<dds::TakenSample<Report>> out;
+  reader.on_data([&] { seen.take_from(reader, out); });
+  for (std::uint64_t i = 1; i <= 5; ++i) writer.write(test::sample_report(i));
+  ASSERT_TRUE(seen.wait_for([&] { return seen.sequences.size() == 5; }));
+  EXPECT_EQ(seen.sequences, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  EXPECT_GE(seen.calls, 1);
+  EXPECT_EQ(reader.notify_failures(), 0U);
+  EXPECT_TRUE(reader.take().empty());   // the callback took everything
+}
+
+TEST(DdsNotify, AThrowingCallbackIsCountedAndTheNextSampleStillArrives) {
+  dds::Participant participant(test::loopback_participant());
+  dds::Topic<Report> topic(participant);
+  dds::Writer<Report> writer(participant, topic, {"operator"}, kKeepAll);
+  dds::Reader<Report> reader(participant, topic, {"operator"}, kKeepAll);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  Seen seen;
+  std::vector<dds::TakenSample<Report>> out;
+  reader.on_data([&] {
+    seen.take_from(reader, out);
+    if (!out.empty() && out[0].value && out[0].value->sequence_number == 1) throw std::runtime_error("first");
+  });
+  writer.write(test::sample_report(1));
+  ASSERT_TRUE(seen.wait_for([&] { return seen.sequences.size() == 1; }));
+  writer.write(test::sample_report(2));
+  ASSERT_TRUE(seen.wait_for([&] { return seen.sequences.size() == 2; }));
+  EXPECT_EQ(seen.sequences, (std::vector<std::uint64_t>{1, 2}));
+  EXPECT_EQ(reader.notify_failures(), 1U);
+}
+
+TEST(DdsNotify, StopNotificationsEndsTheCallsAndSamplesStayTakeable) {
+  dds::Participant participant(test::loopback_participant());
+  dds::Topic<Report> topic(participant);
+  dds::Writer<Report> writer(participant, topic, {"operator"}, kKeepAll);
+  dds::Reader<Report> reader(participant, topic, {"operator"}, kKeepAll);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  Seen seen;
+  std::vector<dds::TakenSample<Report>> out;
+  int replaced_calls = 0;
+  reader.on_data([&] { ++replaced_calls; });
+  reader.on_data([&] { seen.take_from(reader, out); });   // replaces the first
+  writer.write(test::sample_report(1));
+  ASSERT_TRUE(seen.wait_for([&] { return seen.sequences.size() == 1; }));
+  EXPECT_EQ(replaced_calls, 0);
+
+  reader.stop_notifications();
+  writer.write(test::sample_report(2));
+  ASSERT_TRUE(reader.wait(5s));
+  std::this_thread::sleep_for(100ms);
+  {
+    const std::lock_guard lock(seen.mutex);
+    EXPECT_EQ(seen.calls, 1);
+  }
+  const auto taken = reader.take();
+  ASSERT_EQ(taken.size(), 1U);
+  ASSERT_TRUE(taken[0].value);
+  EXPECT_EQ(taken[0].value->sequence_number, 2U);
+}
+
+TEST(DdsNotify, SamplesFromAnotherProcessAreAnnouncedOnCycloneThread) {
+  const auto options = test::loopback_participant();
+  dds::Participant participant(options);
+  dds::Topic<Report> topic(participant);
+  dds::Reader<Report> reader(participant, topic, {"peer-notify"}, {.history_depth = 8});
+  Seen seen;
+  std::vector<dds::TakenSample<Report>> out;
+  reader.on_data([&] { seen.take_from(reader, out); });
+
+  int in[2];
+  ASSERT_EQ(pipe(in), 0);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, in[0], 0);
+  posix_spawn_file_actions_addclose(&actions, in[1]);
+  const std::string domain = std::to_string(options.domain_id);
+  const char* argv[] = {SFC_DDS_PEER_PUBLISHER, domain.c_str(), options.config_file.c_str(), "peer-notify", "3", "8",
+                        nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, SFC_DDS_PEER_PUBLISHER, &actions, nullptr, const_cast<char**>(argv), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  close(in[0]);
+  // The peer writes 1..3 (and serves them to a late match from its transient-local history).
+  const bool all = seen.wait_for([&] { return seen.sequences.size() >= 3; });
+  close(in[1]);   // the peer exits when its stdin closes
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(all);
+  EXPECT_EQ(seen.sequences, (std::vector<std::uint64_t>{1, 2, 3}));
+  const std::lock_guard lock(seen.mutex);
+  EXPECT_NE(seen.thread, std::this_thread::get_id());   // no thread of ours waited for them
+}
