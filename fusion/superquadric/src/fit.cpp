@@ -260,13 +260,15 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
     // all of them (the score alone is trimmed: a wrong model can fit three quarters of a pipe),
     // ends the search: clean data only, noise and outliers keep every score above that, and
     // the remaining starts could only tie it.
+    auto fits_exactly = [&](const Screened& c) {
+      return !deformed && std::sqrt(c.score) < kExactFit * scale && std::sqrt(untrimmed_score(c.parameters)) < kExactFit * scale;
+    };
     bool exact = false;
     for (const auto& guess : guesses) {
       if (stopped) break;
       starts.push_back(screen_first(guess, outliers));
       starts.back().score = score(starts.back().parameters);
-      if (!deformed && std::sqrt(starts.back().score) < kExactFit * scale &&
-          std::sqrt(untrimmed_score(starts.back().parameters)) < kExactFit * scale) {
+      if (fits_exactly(starts.back())) {
         exact = true;
         break;
       }
@@ -274,8 +276,13 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
     std::sort(starts.begin(), starts.end(), [](const Screened& x, const Screened& y) { return x.score < y.score; });
     // Four, not three: on the benchmark the fourth-best first look was the right basin in 2 of
     // 50 patches and 3 of 50 half views (noise and outliers: no change), for ~3 more iterations.
-    const std::size_t keep = exact ? 0 : std::min<std::size_t>(4, starts.size());
-    for (std::size_t i = 0; i < keep; ++i) screen_rest(starts[i]);
+    // Likewise a start that fits exactly after the whole screening ends it (patches and half
+    // views: 13 % fewer iterations, the same fits).
+    std::size_t keep = exact ? 0 : std::min<std::size_t>(4, starts.size());
+    for (std::size_t i = 0; i < keep; ++i) {
+      screen_rest(starts[i]);
+      if (fits_exactly(starts[i])) keep = i + 1;
+    }
     best = starts.empty() ? detail::initial_guesses(frame).front()
                           : std::min_element(starts.begin(), starts.begin() + std::max<std::size_t>(keep, 1), [](const Screened& x, const Screened& y) {
                               return x.score < y.score;
