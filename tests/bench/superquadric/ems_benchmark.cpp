@@ -3,8 +3,12 @@
 //
 //   sfc-bench-superquadric [--trials 50] [--seed 2026] [--only SUBSTRING] [--row "11p half"] [--solver lm|nlopt] [--cost radial|solina]
 //                          [--no-robust] [--plain-radial] [--start-points N] [--max-points N]
-//                          [--per-trial] [--from-truth]
+//                          [--per-trial] [--from-truth] [--repeat N]
+// --repeat N times every fit N times and keeps the fastest (the fit is deterministic): this
+// machine's speed drifts by up to 1.5x within seconds, and the fastest of a few runs is what
+// compares across runs.
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <cstdio>
 #include <cstring>
@@ -41,6 +45,7 @@ int main(int argc, char** argv) {
   sq::FitOptions base;
   bool per_trial = false;   // one line per trial: truth, fit, Chamfer (to study failures)
   bool from_truth = false;  // start at the (clamped) truth: separates local minima from cost bias
+  int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -62,8 +67,9 @@ int main(int argc, char** argv) {
     else if (a == "--max-points") base.max_points = std::stoi(next());
     else if (a == "--per-trial") per_trial = true;
     else if (a == "--from-truth") from_truth = true;
+    else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
     else {
-      std::fprintf(stderr, "unknown argument '%s'; valid: --trials N --seed S --only SUBSTRING --row \"11p patch60\" --solver lm|nlopt --cost radial|solina --no-robust --plain-radial --start-points N --max-points N --per-trial --from-truth\n", a.c_str());
+      std::fprintf(stderr, "unknown argument '%s'; valid: --trials N --seed S --only SUBSTRING --row \"11p patch60\" --solver lm|nlopt --cost radial|solina --no-robust --plain-radial --start-points N --max-points N --per-trial --from-truth --repeat N\n", a.c_str());
       return 2;
     }
   }
@@ -81,8 +87,9 @@ int main(int argc, char** argv) {
     std::fclose(f);
   }
   std::printf("# load average at start %.2f (machine has 2 cores)\n", load[0]);
-  std::printf("# sfc_superquadric EMS-protocol benchmark: %d trials/setting, seed %u, cost %s, solver %s\n", trials, seed,
-              std::string(sq::to_string(base.cost)).c_str(), base.solver == sq::Solver::kNloptLbfgs ? "nlopt-lbfgs" : "lm");
+  std::printf("# sfc_superquadric EMS-protocol benchmark: %d trials/setting, seed %u, cost %s, solver %s, times: fastest of %d\n",
+              trials, seed, std::string(sq::to_string(base.cost)).c_str(),
+              base.solver == sq::Solver::kNloptLbfgs ? "nlopt-lbfgs" : "lm", repeat);
   std::printf("%-6s %-26s %8s %9s %10s %9s %10s %9s %7s %7s\n", "model", "setting", "success", "medianCD", "median_ms",
               "p95_ms", "cpu_med_ms", "cpu_p95", "points", "iters");
   for (const bool deformed : {false, true}) {
@@ -104,9 +111,15 @@ int main(int argc, char** argv) {
           start.epsilon2 = std::clamp(start.epsilon2, sq::kMinEpsilon, sq::kMaxEpsilon);
           options.initial = start;
         }
-        const double c0 = thread_cpu_ms();
-        const auto fit = sq::fit_superquadric(shape.points, options);
-        cpu.push_back(thread_cpu_ms() - c0);
+        double fastest_cpu = HUGE_VAL, fastest_wall = HUGE_VAL;
+        sq::FitResult fit;
+        for (int r = 0; r < repeat; ++r) {
+          const double c0 = thread_cpu_ms();
+          fit = sq::fit_superquadric(shape.points, options);
+          fastest_cpu = std::min(fastest_cpu, thread_cpu_ms() - c0);
+          fastest_wall = std::min(fastest_wall, fit.milliseconds);
+        }
+        cpu.push_back(fastest_cpu);
         sq::Parameters truth = shape.truth;
         cd.push_back(bench::surface_chamfer(truth, fit.parameters));
         if (per_trial) {
@@ -118,7 +131,7 @@ int main(int argc, char** argv) {
                       p.epsilon2, q.size[0], q.size[1], q.size[2], q.epsilon1, q.epsilon2, fit.inlier_fraction,
                       fit.iterations, cpu.back());
         }
-        ms.push_back(fit.milliseconds);
+        ms.push_back(fastest_wall);
         success += cd.back() < 0.1;
         points += shape.points.size();
         iterations += fit.iterations;
@@ -137,10 +150,16 @@ int main(int argc, char** argv) {
     for (int t = 0; t < std::max(2, trials / 2); ++t) {
       const auto truth = bench::random_truth(rng, false);
       const auto points = sq::sample_surface(sq::surface_mesh(truth, 48), 6000, rng());
-      const double c0 = thread_cpu_ms();
-      const auto fit = sq::fit_superquadric(points, options);
-      cpu.push_back(thread_cpu_ms() - c0);
-      ms.push_back(fit.milliseconds);
+      double fastest_cpu = HUGE_VAL, fastest_wall = HUGE_VAL;
+      sq::FitResult fit;
+      for (int r = 0; r < repeat; ++r) {
+        const double c0 = thread_cpu_ms();
+        fit = sq::fit_superquadric(points, options);
+        fastest_cpu = std::min(fastest_cpu, thread_cpu_ms() - c0);
+        fastest_wall = std::min(fastest_wall, fit.milliseconds);
+      }
+      cpu.push_back(fastest_cpu);
+      ms.push_back(fastest_wall);
       cd.push_back(bench::surface_chamfer(truth, fit.parameters));
     }
     std::printf("%-6s %-26s %8s %9.4f %10.2f %9.2f %10.2f %9.2f %7d\n", "11p", "full, 6000 points", "", quantile(cd, 0.5),
