@@ -1,5 +1,6 @@
 #include "sfc/superquadric/fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -264,7 +265,9 @@ TEST(SuperquadricFit, NloptSolverRecoversTheSameShape) {
 
 // The plain radial residual (eq. 9) is biased under noise towards rounder models that fall short
 // where the data stop; the normal-scaled one (the default) is not. Noisy 60 % patches of the EMS
-// protocol, the benchmark's seed: the default must recover clearly more of them.
+// protocol, the benchmark's seed, each fitted from its own (clamped) truth, so that what is
+// compared is where each residual's optimum lies, not how the start search fared (that depends
+// on the last bits of exp and log, which differ between platforms' maths libraries).
 TEST(SuperquadricFit, NormalScaledResidualRecoversNoisyPatchesThatPlainRadialMisses) {
   const sq::bench::Setting noisy_patch{"patch60+noise0.1", sq::bench::View::kPatch, 0.1, 0};
   std::mt19937 rng(2026);
@@ -273,12 +276,16 @@ TEST(SuperquadricFit, NormalScaledResidualRecoversNoisyPatchesThatPlainRadialMis
   for (int t = 0; t < trials; ++t) {
     const auto shape = sq::bench::make_shape(rng, noisy_patch, false);
     sq::FitOptions options;
+    options.initial = shape.truth;
+    options.initial->epsilon1 = std::clamp(shape.truth.epsilon1, sq::kMinEpsilon, sq::kMaxEpsilon);
+    options.initial->epsilon2 = std::clamp(shape.truth.epsilon2, sq::kMinEpsilon, sq::kMaxEpsilon);
     scaled_ok += sq::bench::surface_chamfer(shape.truth, sq::fit_superquadric(shape.points, options).parameters) < 0.1;
     options.normal_scaled = false;
     plain_ok += sq::bench::surface_chamfer(shape.truth, sq::fit_superquadric(shape.points, options).parameters) < 0.1;
   }
-  EXPECT_GE(scaled_ok, 42) << "plain radial: " << plain_ok;  // 84 %; plain eq. 9 reaches about 76 %
-  EXPECT_GE(scaled_ok, plain_ok + 3) << "plain radial: " << plain_ok;
+  // 45 and 39 of 50 on x86-64.
+  EXPECT_GE(scaled_ok, 43) << "plain radial: " << plain_ok;
+  EXPECT_GE(scaled_ok, plain_ok + 4) << "plain radial: " << plain_ok;
 }
 
 TEST(SuperquadricFit, StatisticsOnASpreadSubsetAgreeWithAllPoints) {
