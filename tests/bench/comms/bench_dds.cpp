@@ -177,6 +177,14 @@ double ddsperf_percentile(std::vector<double> v, int p) {
 
 struct Seconds {   // per-second percentiles over a run, and their medians
   std::vector<double> p50, p90, p99;
+  // Closes a second of round trips (µs): its percentiles as ddsperf prints them.
+  void close(std::vector<double>& second_us) {
+    if (second_us.empty()) return;
+    p50.push_back(ddsperf_percentile(second_us, 50));
+    p90.push_back(ddsperf_percentile(second_us, 90));
+    p99.push_back(ddsperf_percentile(second_us, 99));
+    second_us.clear();
+  }
   void print(const char* who) const {
     std::printf("%s latency (round trip / 2), median over %zu s of the per-second percentiles: 50%% %.1f us, "
                 "90%% %.1f us, 99%% %.1f us\n",
@@ -197,13 +205,7 @@ template <class RoundTrip>
 LatencyRun measure_latency(int samples, int seconds, RoundTrip&& round_trip) {
   LatencyRun run;
   std::vector<double> second_us;
-  auto close_second = [&] {
-    if (second_us.empty()) return;
-    run.seconds.p50.push_back(ddsperf_percentile(second_us, 50));
-    run.seconds.p90.push_back(ddsperf_percentile(second_us, 90));
-    run.seconds.p99.push_back(ddsperf_percentile(second_us, 99));
-    second_us.clear();
-  };
+  auto close_second = [&] { run.seconds.close(second_us); };
   const auto start = Clock::now();
   auto next_second = start + 1s;
   for (std::uint64_t i = 1;; ++i) {
@@ -375,13 +377,7 @@ ModeResult run_listener(dds_domainid_t domain, const Options& o) {
   auto report = test::sample_report(0, o.parts);
   LatencyRun run;
   std::vector<double> second_us;
-  auto close_second = [&] {
-    if (second_us.empty()) return;
-    run.seconds.p50.push_back(ddsperf_percentile(second_us, 50));
-    run.seconds.p90.push_back(ddsperf_percentile(second_us, 90));
-    run.seconds.p99.push_back(ddsperf_percentile(second_us, 99));
-    second_us.clear();
-  };
+  auto close_second = [&] { run.seconds.close(second_us); };
   // Only the callback touches these once the first ping is out; stop_notifications() hands them back.
   Clock::time_point start, next_second, t0;
   std::vector<dds::TakenSample<idl::SuperquadricReport>> got;
