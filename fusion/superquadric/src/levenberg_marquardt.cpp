@@ -88,8 +88,9 @@ SolveOutcome levenberg_marquardt(Problem& problem, const Parameters& start, Outl
   clamp_to_bounds(problem, p);
   const auto active = problem.active();
   const int n = static_cast<int>(active.size());
-  // One linearization per trial step: if the step is taken, the next iteration's E-step (with the
-  // radial cost, the residuals are the radial ones) and normal equations reuse it.
+  // One linearization per trial step: if the step is taken, the next iteration's E-step and
+  // normal equations reuse it (with the radial cost the E-step takes the residuals the cost is
+  // made of; with Solina's it needs the radial ones separately).
   const bool reuse = problem.cost == Cost::kRadial;
   const int point_count = static_cast<int>(problem.points.size());
   Linearization at_p, at_trial;

@@ -289,15 +289,13 @@ std::vector<int> Problem::active() const {
   return a;
 }
 
-double evaluate_cost(const Problem& problem, const Parameters& p, std::vector<double>* residuals) {
+double evaluate_cost(const Problem& problem, const Parameters& p) {
   LocalModel<double> m = constant_model<double>(p);
   set_flags(m, problem, p);
   const Eigen::Matrix3d r0 = p.rotation_matrix();
   double cost = 0;
-  if (residuals) residuals->resize(problem.points.size());
   for (std::size_t i = 0; i < problem.points.size(); ++i) {
     const double r = residual_of(m, local_to_canonical(m, r0, problem.points[i]), problem.cost);
-    if (residuals) (*residuals)[i] = r;
     cost += problem.weights[i] * r * r;
   }
   double free = 0;
@@ -402,12 +400,6 @@ double normal_equations(const Problem& problem, const Linearization& lin, Normal
     jtr.noalias() = scaled.transpose() * values;
   }
   return values.squaredNorm();
-}
-
-double normal_equations(const Problem& problem, const Parameters& p, NormalMatrix& jtj, NormalVector& jtr) {
-  thread_local Linearization lin;
-  linearize(problem, p, lin);
-  return normal_equations(problem, lin, jtj, jtr);
 }
 
 void evaluate_jacobian(const Problem& problem, const Parameters& p, Eigen::VectorXd& r, Eigen::MatrixXd& j) {

@@ -31,9 +31,8 @@ struct Problem {
   int residual_count() const { return static_cast<int>(points.size() + free_space.size()); }
 };
 
-/// Weighted sum of squared residuals; with `residuals`, also the unweighted residual of every
-/// point (not the free-space samples), which the next E-step can reuse.
-double evaluate_cost(const Problem& problem, const Parameters& params, std::vector<double>* residuals = nullptr);
+/// Weighted sum of squared residuals (the cost alone, without rows: NLopt's line search).
+double evaluate_cost(const Problem& problem, const Parameters& params);
 
 /// The residuals at one parameter set and their derivatives, unweighted: points first, then the
 /// free-space samples (zero, with a zero row, where a sample is outside the model). A solver
@@ -52,7 +51,6 @@ using NormalMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kL
 using NormalVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kLocalCount, 1>;
 /// J^T W J and J^T W r under the problem's current weights; returns the weighted cost.
 double normal_equations(const Problem& problem, const Linearization& lin, NormalMatrix& jtj, NormalVector& jtr);
-double normal_equations(const Problem& problem, const Parameters& params, NormalMatrix& jtj, NormalVector& jtr);
 /// Weighted residuals r (sqrt(w) r_i) and Jacobian in the active local coordinates.
 void evaluate_jacobian(const Problem& problem, const Parameters& params, Eigen::VectorXd& r, Eigen::MatrixXd& j);
 /// Signed radial residuals of the problem's points (EM statistics).
