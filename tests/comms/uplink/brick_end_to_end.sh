@@ -17,7 +17,15 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-domain=$(( $$ % 200 + 1 ))
+# A DDS domain no other test process holds (the same lock files as the C++ tests' domains).
+domain=
+for k in $(seq 0 199); do
+  d=$(( ($$ + k) % 200 + 1 ))
+  exec {domain_lock}>"${TMPDIR:-/tmp}/sfc-test-dds-domain-$d.lock"
+  if flock -n "$domain_lock"; then domain=$d; break; fi
+  exec {domain_lock}>&-
+done
+[ -n "$domain" ] || domain=$(( $$ % 200 + 1 ))
 dds_config=$configs/dds/loopback.xml
 
 fail() {
