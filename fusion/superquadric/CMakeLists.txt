@@ -14,6 +14,7 @@ add_library(sfc_superquadric
   src/initialize.cpp
   src/fit.cpp
   src/density_filter.cpp
+  src/normal_convergence.cpp
   src/multi_part.cpp
   src/canonicalize.cpp
   src/statistics.cpp

@@ -23,6 +23,11 @@ PrincipalFrame principal_frame(std::span<const Eigen::Vector3d> points);
 /// ellipsoid (e1 = e2 = 1), a rounded box (0.5) and a pinched shape (1.5); ellipsoids first.
 std::vector<Parameters> initial_guesses(const PrincipalFrame& frame);
 
+/// Starts for a view of one side of the part: the box doubled along the principal axis on which
+/// `centre` lies furthest from the box centre (relative to the box's extent there), and moved
+/// half its extent towards it; the three ellipsoid axis assignments.
+std::vector<Parameters> one_sided_guesses(const PrincipalFrame& frame, const Eigen::Vector3d& centre);
+
 /// The same surface (nearly) with the xy cross-section's exponent mirrored, e2 -> 2 - e2, the
 /// model turned 45 degrees about z and the xy sizes rescaled (exact for a square <-> a diamond).
 Parameters switched_cross_section(const Parameters& params);
