@@ -106,17 +106,8 @@ int main(int argc, char** argv) {
       emit(listen::format_sequence_event(stream, seq, tracker.observe(stream, seq), json));
     };
 
-    while (stop_requested == 0) {
-      if (count > 0 && received >= count) break;
-      if (timeout_s > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= timeout_s) {
-        if (count > 0) {
-          std::cerr << "sfc listen: timeout after " << timeout_s << " s: received " << received << " of " << count
-                    << " reports\n";
-          return 1;
-        }
-        break;
-      }
-      reports.wait(std::chrono::milliseconds(20));
+    // Takes and prints whatever the readers hold.
+    auto take_all = [&] {
       for (auto& s : reports.take()) {
         if (!s.value) {
           emit(listen::format_error("malformed report", s.error, json));
@@ -165,7 +156,23 @@ int main(int argc, char** argv) {
               .write(reinterpret_cast<const char*>(s.value->draco.data()), static_cast<std::streamsize>(s.value->draco.size()));
         }
       }
+    };
+    while (stop_requested == 0) {
+      if (count > 0 && received >= count) break;
+      if (timeout_s > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= timeout_s) {
+        if (count > 0) {
+          std::cerr << "sfc listen: timeout after " << timeout_s << " s: received " << received << " of " << count
+                    << " reports\n";
+          return 1;
+        }
+        break;
+      }
+      reports.wait(std::chrono::milliseconds(20));
+      take_all();
     }
+    // Stopped by a signal: what arrived since the last take has been acknowledged to the bricks
+    // (their spools let it go), so print it before the readers go.
+    if (stop_requested != 0) take_all();
     if (tracker.missing() > 0 || tracker.duplicates() > 0) {
       std::cerr << "sfc listen: " << received << " reports, " << tracker.missing() << " sequence numbers missing, "
                 << tracker.duplicates() << " duplicates\n";
