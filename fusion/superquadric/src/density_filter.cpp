@@ -3,25 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include <nanoflann.hpp>
+#include "point_tree.hpp"
 
 namespace sfc::superquadric::detail {
-namespace {
-
-struct Cloud {
-  std::span<const Eigen::Vector3d> pts;
-  std::size_t kdtree_get_point_count() const { return pts.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-
-}  // namespace
 
 std::vector<std::size_t> dense_points(std::span<const Eigen::Vector3d> points, int k, double factor) {
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3>;
-  Cloud cloud{points};
-  Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  PointSpan cloud{points};
+  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   const int kk = std::min<int>(k + 1, static_cast<int>(points.size()));
   std::vector<unsigned> idx(kk);

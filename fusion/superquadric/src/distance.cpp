@@ -2,27 +2,16 @@
 
 #include <cmath>
 
-#include <nanoflann.hpp>
+#include "point_tree.hpp"
 
 namespace sfc::superquadric {
-namespace {
-
-struct Cloud {
-  std::span<const Eigen::Vector3d> pts;
-  std::size_t kdtree_get_point_count() const { return pts.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3>;
-
-}  // namespace
+using detail::PointSpan;
+using detail::PointTree;
 
 double mean_nearest_distance(std::span<const Eigen::Vector3d> from, std::span<const Eigen::Vector3d> to) {
   if (from.empty() || to.empty()) return HUGE_VAL;
-  Cloud cloud{to};
-  Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  PointSpan cloud{to};
+  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   double sum = 0;
   for (const auto& p : from) {
@@ -73,8 +62,8 @@ double mean_distance_to_mesh(std::span<const Eigen::Vector3d> points, const Surf
   std::vector<std::vector<int>> around(mesh.vertices.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (int v : mesh.triangles[t]) around[v].push_back(static_cast<int>(t));
-  Cloud cloud{mesh.vertices};
-  Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  PointSpan cloud{mesh.vertices};
+  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   constexpr int kNear = 6;
   double sum = 0;

@@ -5,25 +5,14 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <nanoflann.hpp>
+
+#include "point_tree.hpp"
 
 namespace sfc::superquadric::detail {
-namespace {
-
-struct Cloud {
-  std::span<const Eigen::Vector3d> pts;
-  std::size_t kdtree_get_point_count() const { return pts.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-
-}  // namespace
 
 Eigen::Vector3d normal_convergence_centre(std::span<const Eigen::Vector3d> points) {
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3>;
-  Cloud cloud{points};
-  Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  PointSpan cloud{points};
+  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   const int k = std::min<int>(10, static_cast<int>(points.size()));
   std::vector<unsigned> idx(k);
