@@ -98,14 +98,19 @@ class Uplink::Channel {
   }
 
   void acknowledge(std::chrono::milliseconds wait) {
-    if (!writer_ || !spool_ || !unacknowledged_ || writer_->matched_readers() == 0) return;
+    if (!writer_ || !spool_ || !unacknowledged_) return;
+    const std::uint32_t readers = writer_->matched_readers();
+    if (readers == 0) return;
     bool acked = false;
     try {
       acked = writer_->wait_for_acks(wait);
     } catch (const dds::DdsError& e) {
       log_(LogLevel::warn, e.what());
     }
-    if (!acked) return;
+    // Cyclone waits only for the readers still matched: one that left during the wait (a station
+    // shutting down) "acknowledged" what it never took. Keep the records for the next
+    // subscriber then; a duplicate, flagged by its sequence number, is cheaper than a loss.
+    if (!acked || writer_->matched_readers() < readers) return;
     // Everything written so far has reached every matched subscriber. A record stored while
     // nobody listened and not replayed yet was not written: it stays for the next replay.
     for (std::uint64_t seq : written_)
