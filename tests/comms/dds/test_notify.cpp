@@ -50,14 +50,20 @@ struct Seen {
   }
 };
 
+// A writer and a reader of one participant, matched.
+class DdsNotifyInProcess : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(writer.wait_for_readers(1, 5s)); }
+
+  dds::Participant participant{test::loopback_participant()};
+  dds::Topic<Report> topic{participant};
+  dds::Writer<Report> writer{participant, topic, {"operator"}, kKeepAll};
+  dds::Reader<Report> reader{participant, topic, {"operator"}, kKeepAll};
+};
+
 }  // namespace
 
-TEST(DdsNotify, EverySampleIsAnnouncedAndTakenInTheCallback) {
-  dds::Participant participant(test::loopback_participant());
-  dds::Topic<Report> topic(participant);
-  dds::Writer<Report> writer(participant, topic, {"operator"}, kKeepAll);
-  dds::Reader<Report> reader(participant, topic, {"operator"}, kKeepAll);
-  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+TEST_F(DdsNotifyInProcess, EverySampleIsAnnouncedAndTakenInTheCallback) {
   Seen seen;
   std::vector<dds::TakenSample<Report>> out;
   reader.on_data([&] { seen.take_from(reader, out); });
@@ -69,12 +75,7 @@ TEST(DdsNotify, EverySampleIsAnnouncedAndTakenInTheCallback) {
   EXPECT_TRUE(reader.take().empty());   // the callback took everything
 }
 
-TEST(DdsNotify, AThrowingCallbackIsCountedAndTheNextSampleStillArrives) {
-  dds::Participant participant(test::loopback_participant());
-  dds::Topic<Report> topic(participant);
-  dds::Writer<Report> writer(participant, topic, {"operator"}, kKeepAll);
-  dds::Reader<Report> reader(participant, topic, {"operator"}, kKeepAll);
-  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+TEST_F(DdsNotifyInProcess, AThrowingCallbackIsCountedAndTheNextSampleStillArrives) {
   Seen seen;
   std::vector<dds::TakenSample<Report>> out;
   reader.on_data([&] {
@@ -89,12 +90,7 @@ TEST(DdsNotify, AThrowingCallbackIsCountedAndTheNextSampleStillArrives) {
   EXPECT_EQ(reader.notify_failures(), 1U);
 }
 
-TEST(DdsNotify, StopNotificationsEndsTheCallsAndSamplesStayTakeable) {
-  dds::Participant participant(test::loopback_participant());
-  dds::Topic<Report> topic(participant);
-  dds::Writer<Report> writer(participant, topic, {"operator"}, kKeepAll);
-  dds::Reader<Report> reader(participant, topic, {"operator"}, kKeepAll);
-  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+TEST_F(DdsNotifyInProcess, StopNotificationsEndsTheCallsAndSamplesStayTakeable) {
   Seen seen;
   std::vector<dds::TakenSample<Report>> out;
   int replaced_calls = 0;
