@@ -187,6 +187,7 @@ SFC_PLUGIN(DdsPublisher, "dds-publisher", "1.0.0",
       }
     },
     "ack_timeout":  {"type": "number", "minimum": 0, "maximum": 60, "default": 0.5, "description": "seconds to wait after a write for subscribers' acknowledgements"},
+    "ack_hold":     {"type": "number", "minimum": 0, "maximum": 60, "default": 2, "description": "seconds a subscriber must stay matched after acknowledging a record before the spool lets it go"},
     "retry_period": {"type": "number", "exclusiveMinimum": 0, "default": 5, "description": "seconds between attempts to join DDS after a failure"},
     "vehicle_id":   {"type": "string", "default": "", "description": "put in every report's pass metadata"},
     "speed":        {"type": "number", "minimum": 0, "default": 0, "description": "pass speed in m/s for the reports"},

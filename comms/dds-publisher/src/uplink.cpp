@@ -1,8 +1,11 @@
 #include "sfc/uplink/uplink.hpp"
 
+#include <algorithm>
+#include <deque>
 #include <optional>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "sfc/dds/endpoint.hpp"
 #include "sfc/idl/byte_encoding.hpp"
@@ -38,8 +41,9 @@ template <class T>
 class Uplink::Channel {
  public:
   Channel(const char* name, Route route, std::optional<spool::SpoolOptions> spool_options,
-          std::chrono::milliseconds ack_wait, const LogSink& log, UplinkStatus& status)
-      : name_(name), route_(std::move(route)), ack_wait_(ack_wait), log_(log), status_(status) {
+          std::chrono::milliseconds ack_wait, std::chrono::milliseconds ack_hold, const LogSink& log,
+          UplinkStatus& status)
+      : name_(name), route_(std::move(route)), ack_wait_(ack_wait), ack_hold_(ack_hold), log_(log), status_(status) {
     check_route(name, route_);
     if (spool_options) {
       spool_max_records_ = spool_options->max_records;
@@ -57,6 +61,7 @@ class Uplink::Channel {
     writer_.reset();
     topic_.reset();
     written_.clear();
+    held_.clear();   // their records stay in the spool, for the next subscriber
   }
 
   std::uint64_t publish(T value) {
@@ -88,6 +93,15 @@ class Uplink::Channel {
     if (!writer_) return;
     catch_up();
     acknowledge(ack_wait);
+    release_held();
+  }
+
+  // At stop: lets the holds of the acknowledged records run out, so that a clean stop leaves
+  // behind only what nobody acknowledged.
+  void finish_holds() {
+    if (held_.empty()) return;
+    std::this_thread::sleep_until(held_.back().at + ack_hold_);
+    release_held();
   }
 
   // When more subscribers are matched than at the last look, every stored record is written again.
@@ -110,13 +124,22 @@ class Uplink::Channel {
     // Cyclone waits only for the readers still matched: one that left during the wait (a station
     // shutting down) "acknowledged" what it never took. Keep the records for the next
     // subscriber then; a duplicate, flagged by its sequence number, is cheaper than a loss.
-    if (!acked || writer_->matched_readers() < readers) return;
+    if (!acked || writer_->matched_readers() < readers) {
+      log_(LogLevel::debug, std::string(name_) + ": " + std::to_string(written_.size()) +
+                                " written record(s) stay in the spool: " +
+                                (acked ? "a subscriber left while they were acknowledged" : "not acknowledged in time"));
+      return;
+    }
     // Everything written so far has reached every matched subscriber. A record stored while
     // nobody listened and not replayed yet was not written: it stays for the next replay.
-    for (std::uint64_t seq : written_)
-      if (spool_->acknowledge(seq)) ++status_.acknowledged;
+    if (!written_.empty()) {
+      log_(LogLevel::debug, std::string(name_) + " " + range(written_) + " acknowledged by " +
+                                std::to_string(readers) + " subscriber(s)");
+      held_.push_back({{written_.begin(), written_.end()}, matched_reader_handles(), std::chrono::steady_clock::now()});
+    }
     written_.clear();
     unacknowledged_ = false;
+    release_held();
   }
 
   std::size_t pending() const { return spool_ ? spool_->size() : 0; }
@@ -133,6 +156,8 @@ class Uplink::Channel {
       ++status_.written;
       unacknowledged_ = true;
       if (spool_) written_.insert(value.sequence_number);
+      log_(LogLevel::debug, std::string(name_) + " #" + std::to_string(value.sequence_number) + " written to " +
+                                std::to_string(writer_->matched_readers()) + " subscriber(s)");
     } catch (const std::exception& e) {
       ++status_.write_failures;
       log_(LogLevel::warn, std::string(e.what()) + (spool_ ? "; the record stays in the spool" : ""));
@@ -152,9 +177,58 @@ class Uplink::Channel {
                                  std::to_string(spool_max_records_) + " per topic");
   }
 
+  // Cyclone acknowledges a sample when it arrives, not when the application takes it: a station
+  // that is shutting down acknowledges what it never shows. So acknowledged records leave the
+  // spool only once one of the subscribers that acknowledged them is still matched ack_hold later;
+  // if all of them left by then, the records stay for the next subscriber (a duplicate, flagged
+  // by its sequence number, is cheaper than a loss).
+  void release_held() {
+    const auto now = std::chrono::steady_clock::now();
+    std::optional<std::vector<dds_instance_handle_t>> matched;
+    while (!held_.empty() && now - held_.front().at >= ack_hold_) {
+      const Held& h = held_.front();
+      if (!matched) matched = matched_reader_handles();
+      const bool stayed = std::any_of(h.readers.begin(), h.readers.end(), [&](dds_instance_handle_t r) {
+        return std::find(matched->begin(), matched->end(), r) != matched->end();
+      });
+      if (stayed) {
+        for (std::uint64_t seq : h.sequences)
+          if (spool_->acknowledge(seq)) ++status_.acknowledged;
+      } else {
+        log_(LogLevel::debug, std::string(name_) + " " + range(h.sequences) +
+                                  " stay in the spool: every subscriber that acknowledged them left within " +
+                                  std::to_string(ack_hold_.count()) + " ms");
+      }
+      held_.pop_front();
+    }
+  }
+
+  bool held(std::uint64_t seq) const {
+    return std::any_of(held_.begin(), held_.end(), [&](const Held& h) {
+      return std::binary_search(h.sequences.begin(), h.sequences.end(), seq);
+    });
+  }
+
+  std::vector<dds_instance_handle_t> matched_reader_handles() const {
+    if (!writer_) return {};
+    // Room for a few that match between the count and the listing; more are not needed here.
+    std::vector<dds_instance_handle_t> handles(writer_->matched_readers() + 4);
+    const dds_return_t n = dds_get_matched_subscriptions(writer_->handle(), handles.data(), handles.size());
+    handles.resize(n > 0 ? std::min(static_cast<std::size_t>(n), handles.size()) : 0);
+    return handles;
+  }
+
+  template <class Sequences>
+  static std::string range(const Sequences& s) {
+    return "#" + std::to_string(*s.begin()) + (s.size() > 1 ? "-" + std::to_string(*s.rbegin()) : std::string());
+  }
+
   void replay() {
     std::size_t replayed = 0;
     for (std::uint64_t seq : spool_->pending()) {
+      // Acknowledged and held: a subscriber that is still matched has it, and a new one gets it
+      // from the writer's history; writing it again would only duplicate it for everyone.
+      if (held(seq)) continue;
       try {
         write(idl::decode<T>(spool_->read(seq)));
         ++replayed;
@@ -173,6 +247,7 @@ class Uplink::Channel {
   const char* name_;
   Route route_;
   std::chrono::milliseconds ack_wait_;
+  std::chrono::milliseconds ack_hold_;   // UplinkOptions::ack_hold
   const LogSink& log_;
   UplinkStatus& status_;
   std::optional<spool::Spool> spool_;
@@ -183,6 +258,13 @@ class Uplink::Channel {
   std::uint32_t readers_seen_ = 0;
   bool unacknowledged_ = false;
   std::set<std::uint64_t> written_;   // stored records written through this writer, not yet acknowledged
+  // Acknowledged records waiting for their hold to run out (see release_held()).
+  struct Held {
+    std::vector<std::uint64_t> sequences;          // ascending
+    std::vector<dds_instance_handle_t> readers;   // the subscribers matched when they were acknowledged
+    std::chrono::steady_clock::time_point at;
+  };
+  std::deque<Held> held_;
 };
 
 Uplink::Uplink(UplinkOptions options, LogSink log) : options_(std::move(options)), log_(std::move(log)) {
@@ -193,15 +275,15 @@ Uplink::Uplink(UplinkOptions options, LogSink log) : options_(std::move(options)
                                .durable = options_.spool_durable};
   };
   std::filesystem::create_directories(options_.spool_directory);
-  const auto wait = options_.ack_timeout;
+  const auto wait = options_.ack_timeout, hold = options_.ack_hold;
   reports_ = std::make_unique<Channel<idl::SuperquadricReport>>("reports", options_.reports, spool_for("reports"),
-                                                                wait, log_, counters_);
-  alarms_ = std::make_unique<Channel<idl::Alarm>>("alarms", options_.alarms, spool_for("alarms"), wait, log_,
+                                                                wait, hold, log_, counters_);
+  alarms_ = std::make_unique<Channel<idl::Alarm>>("alarms", options_.alarms, spool_for("alarms"), wait, hold, log_,
                                                   counters_);
-  health_ =
-      std::make_unique<Channel<idl::BrickHealth>>("health", options_.health, std::nullopt, wait, log_, counters_);
-  geometry_ =
-      std::make_unique<Channel<idl::GeometryBlob>>("geometry", options_.geometry, std::nullopt, wait, log_, counters_);
+  health_ = std::make_unique<Channel<idl::BrickHealth>>("health", options_.health, std::nullopt, wait, hold, log_,
+                                                        counters_);
+  geometry_ = std::make_unique<Channel<idl::GeometryBlob>>("geometry", options_.geometry, std::nullopt, wait, hold,
+                                                           log_, counters_);
   for (const spool::Spool* s : {reports_->spool(), alarms_->spool()}) {
     for (const auto& m : s->recovery().messages) log_(LogLevel::warn, m);
     if (s->size() > 0)
@@ -267,6 +349,8 @@ void Uplink::flush(std::chrono::milliseconds timeout) {
   if (!dds_) return;
   reports_->service(timeout);
   alarms_->service(timeout);
+  reports_->finish_holds();
+  alarms_->finish_holds();
 }
 
 UplinkStatus Uplink::status() const {

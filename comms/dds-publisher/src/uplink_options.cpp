@@ -60,6 +60,7 @@ UplinkOptions UplinkOptions::from_json(const nlohmann::json& config, const std::
   o.spool_max_bytes = static_cast<std::uintmax_t>(spool.value("max_mb", 256.0) * 1024.0 * 1024.0);
   o.spool_durable = spool.value("fsync", true);
   o.ack_timeout = seconds(config, "ack_timeout", o.ack_timeout);
+  o.ack_hold = seconds(config, "ack_hold", o.ack_hold);
   o.retry_period = seconds(config, "retry_period", o.retry_period);
   o.vehicle_id = config.value("vehicle_id", std::string());
   o.speed_m_per_s = config.value("speed", 0.0F);

@@ -3,6 +3,7 @@
 // restart, and an unreachable DDS leaves the brick spooling.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
@@ -41,6 +42,7 @@ class UplinkTest : public ::testing::Test {
     o.reports.partitions = {"operator", "archive"};
     o.alarms.partitions = {"nuclear-experts"};
     o.ack_timeout = 2s;
+    o.ack_hold = 0ms;   // the tests of the hold set their own
     return o;
   }
   std::vector<std::uint64_t> sequences(std::vector<dds::TakenSample<Report>> got) {
@@ -184,6 +186,65 @@ TEST_F(UplinkTest, AReportPublishedAsASubscriberAppearsNeverAcknowledgesStoredOn
   // still be written before the new one is acknowledged.
   EXPECT_EQ(up.publish(test::sample_report(0)), 4U);
   EXPECT_EQ(sequences(test::take_at_least(reader, 4)), (std::vector<std::uint64_t>{1, 2, 3, 4}));
+  up.flush(2s);
+  EXPECT_EQ(up.status().pending_reports, 0U);
+}
+
+TEST_F(UplinkTest, AcknowledgedRecordsLeaveTheSpoolOnlyOnceTheirSubscriberStayedForTheHold) {
+  auto o = options();
+  o.ack_hold = 400ms;
+  uplink::Uplink up(o, log.sink());
+  dds::Topic<Report> topic(participant);
+  dds::Reader<Report> reader(participant, topic, {"operator"});
+  ASSERT_TRUE(reader.wait_for_writers(1, 5s));
+  up.service();
+  up.publish(test::sample_report(0));
+  up.publish(test::sample_report(0));
+  EXPECT_EQ(sequences(test::take_at_least(reader, 2)), (std::vector<std::uint64_t>{1, 2}));
+  EXPECT_EQ(up.status().pending_reports, 2U);   // acknowledged, but held
+  // A station joining during the hold gets them from the writer's history, not from a replay that
+  // would send them to the first station again.
+  dds::Reader<Report> joining(participant, topic, {"archive"});
+  ASSERT_TRUE(joining.wait_for_writers(1, 5s));
+  up.service();
+  EXPECT_EQ(sequences(test::take_at_least(joining, 2)), (std::vector<std::uint64_t>{1, 2}));
+  EXPECT_FALSE(reader.wait(200ms)) << "the first station got a replay of what it had acknowledged";
+  std::this_thread::sleep_for(500ms);
+  up.service();
+  EXPECT_EQ(up.status().pending_reports, 0U);
+  EXPECT_EQ(up.status().acknowledged, 2U);
+}
+
+TEST_F(UplinkTest, ASubscriberThatLeavesWithinTheHoldLeavesItsRecordsToTheNextOne) {
+  auto o = options();
+  o.ack_hold = 400ms;
+  uplink::Uplink up(o, log.sink());
+  dds::Topic<Report> topic(participant);
+  {
+    // A station that acknowledges and goes: DDS acknowledged on arrival, whether it showed them or not.
+    dds::Reader<Report> leaving(participant, topic, {"operator"});
+    ASSERT_TRUE(leaving.wait_for_writers(1, 5s));
+    up.service();
+    up.publish(test::sample_report(0));
+    up.publish(test::sample_report(0));
+    up.flush(0ms);   // waits out the hold with the station still there: nothing may go yet
+    ASSERT_EQ(up.status().pending_reports, 0U) << "a subscriber that stayed for the hold released nothing";
+    up.publish(test::sample_report(0));
+    up.publish(test::sample_report(0));
+  }
+  std::this_thread::sleep_for(500ms);
+  up.service();
+  EXPECT_EQ(up.status().pending_reports, 2U);
+  EXPECT_TRUE(log.contains("#3 stay in the spool")) << testing::PrintToString(log.lines);
+  EXPECT_TRUE(log.contains("#4 stay in the spool")) << testing::PrintToString(log.lines);
+  EXPECT_FALSE(log.contains("#2 stay in the spool")) << testing::PrintToString(log.lines);
+  dds::Reader<Report> next(participant, topic, {"operator"});
+  ASSERT_TRUE(next.wait_for_writers(1, 5s));
+  up.service();
+  // History brings 1-4 (transient-local), the replay 3-4 again: each arrives, the replayed twice.
+  auto got = sequences(test::take_at_least(next, 6));
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, (std::vector<std::uint64_t>{1, 2, 3, 3, 4, 4}));
   up.flush(2s);
   EXPECT_EQ(up.status().pending_reports, 0U);
 }

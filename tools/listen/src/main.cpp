@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <optional>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
@@ -26,6 +28,19 @@ void request_stop(int) { stop_requested = 1; }
 
 double latency_ms(std::int64_t source_ns, std::int64_t receive_ns) {
   return source_ns > 0 ? static_cast<double>(receive_ns - source_ns) * 1e-6 : 0.0;
+}
+
+// Everything `reader` holds, however many takes that needs.
+template <class T>
+std::vector<sfc::dds::TakenSample<T>> take_everything(sfc::dds::Reader<T>& reader) {
+  constexpr std::size_t kBatch = 64;
+  std::vector<sfc::dds::TakenSample<T>> all, batch;
+  while (reader.take(batch, kBatch) > 0) {
+    const bool more = batch.size() == kBatch;
+    std::move(batch.begin(), batch.end(), std::back_inserter(all));
+    if (!more) break;
+  }
+  return all;
 }
 
 }  // namespace
@@ -90,8 +105,11 @@ int main(int argc, char** argv) {
     dds::Topic<idl::BrickHealth> health_topic(participant);
     dds::Topic<idl::GeometryBlob> blob_topic(participant);
     const dds::QosOptions qos{.history_depth = 64};
-    dds::Reader<idl::SuperquadricReport> reports(participant, report_topic, partitions, qos);
-    dds::Reader<idl::Alarm> alarms(participant, alarm_topic, partitions, qos);
+    // Optional so that a stop can delete them before the others (see the end of the loop).
+    std::optional<dds::Reader<idl::SuperquadricReport>> reports;
+    std::optional<dds::Reader<idl::Alarm>> alarms;
+    reports.emplace(participant, report_topic, partitions, qos);
+    alarms.emplace(participant, alarm_topic, partitions, qos);
     dds::Reader<idl::BrickHealth> health(participant, health_topic, partitions, {.history_depth = 1});
     dds::Reader<idl::GeometryBlob> blobs(participant, blob_topic, partitions, {.history_depth = 4});
 
@@ -106,9 +124,8 @@ int main(int argc, char** argv) {
       emit(listen::format_sequence_event(stream, seq, tracker.observe(stream, seq), json));
     };
 
-    // Takes and prints whatever the readers hold.
-    auto take_all = [&] {
-      for (auto& s : reports.take()) {
+    auto show_reports = [&](std::vector<dds::TakenSample<idl::SuperquadricReport>> taken) {
+      for (auto& s : taken) {
         if (!s.value) {
           emit(listen::format_error("malformed report", s.error, json));
           continue;
@@ -130,7 +147,9 @@ int main(int argc, char** argv) {
           }
         }
       }
-      for (auto& s : alarms.take()) {
+    };
+    auto show_alarms = [&](std::vector<dds::TakenSample<idl::Alarm>> taken) {
+      for (auto& s : taken) {
         if (!s.value) {
           emit(listen::format_error("malformed alarm", s.error, json));
           continue;
@@ -139,6 +158,11 @@ int main(int argc, char** argv) {
         emit(listen::format_alarm(*s.value, latency_ms(s.source_time_ns, s.receive_time_ns), json));
         ++received;   // an alarm is a brick's report too (the NCB brick sends nothing else)
       }
+    };
+    // Takes and prints whatever the readers hold.
+    auto take_all = [&] {
+      show_reports(reports->take());
+      show_alarms(alarms->take());
       for (auto& s : health.take()) {
         if (s.value) emit(listen::format_health(*s.value, json));
         else emit(listen::format_error("malformed health", s.error, json));
@@ -167,12 +191,22 @@ int main(int argc, char** argv) {
         }
         break;
       }
-      reports.wait(std::chrono::milliseconds(20));
+      reports->wait(std::chrono::milliseconds(20));
       take_all();
     }
-    // Stopped by a signal: what arrived since the last take has been acknowledged to the bricks
-    // (their spools let it go), so print it before the readers go.
-    if (stop_requested != 0) take_all();
+    if (stop_requested != 0) {
+      // Cyclone acknowledges a sample when it arrives, not when it is taken, and a brick's spool
+      // lets go of what every reader acknowledged. So a stop takes the spooled streams and deletes
+      // their readers straight away, before the slower work of showing what was taken: a report
+      // arriving between the last take and the deletion would be acknowledged and never shown
+      // (deleting the four readers in turn took long enough for that under load).
+      auto last_reports = take_everything(*reports);
+      reports.reset();
+      auto last_alarms = take_everything(*alarms);
+      alarms.reset();
+      show_reports(std::move(last_reports));
+      show_alarms(std::move(last_alarms));
+    }
     if (tracker.missing() > 0 || tracker.duplicates() > 0) {
       std::cerr << "sfc listen: " << received << " reports, " << tracker.missing() << " sequence numbers missing, "
                 << tracker.duplicates() << " duplicates\n";

@@ -36,6 +36,10 @@ struct UplinkOptions {
   std::uintmax_t spool_max_bytes = 256ULL << 20;
   bool spool_durable = true;               // fsync; off only in benchmarks of the logic
   std::chrono::milliseconds ack_timeout{500};     // wait after a write for subscribers to acknowledge it
+  // An acknowledged record leaves the spool once a subscriber that acknowledged it is still
+  // matched this long after: DDS acknowledges on arrival, so a station that was shutting down
+  // may have acknowledged what it never showed.
+  std::chrono::milliseconds ack_hold{2000};
   std::chrono::milliseconds retry_period{5000};   // between attempts to join DDS after a failure
   std::string vehicle_id;
   float speed_m_per_s = 0.0F;
