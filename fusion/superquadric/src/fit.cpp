@@ -34,6 +34,28 @@ constexpr double kExactFit = 1e-3;
 // without outliers change little from 2 down to 1.6 and lose a few % below, as patch borders thin.
 constexpr double kDenseFactor = 1.6;
 
+// The wider search (step 4 of the fit) runs when more than this share of the scored points lie
+// beyond 4 robust standard deviations of the fit's residuals, and refines this many starts.
+// Shares of 0.03 and 0.05 gave the same successes over 300 trials; 0.05 runs it less often on
+// outlier-laden views (0.08: half views 94 %). 8 refined: half views 95 % (4: 94 %, 16: 95 %).
+constexpr double kUnexplainedShare = 0.05;
+constexpr std::size_t kWiderRefined = 8;
+
+// The share of `problem`'s points whose residual under `params` exceeds 4 robust standard
+// deviations (1.4826 x the median absolute residual, at least `floor`): points the fit does not
+// explain, as opposed to its noise.
+double unexplained_share(const detail::Problem& problem, const Parameters& params, double floor) {
+  std::vector<double> r;
+  detail::radial_residuals(problem, params, r);
+  if (r.empty()) return 0;
+  for (double& v : r) v = std::abs(v);
+  std::vector<double> sorted = r;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double limit = 4 * std::max(1.4826 * sorted[sorted.size() / 2], floor);
+  return static_cast<double>(std::count_if(r.begin(), r.end(), [&](double v) { return v > limit; })) /
+         static_cast<double>(r.size());
+}
+
 std::size_t free_parameter_count(Deformation d) {
   return d == Deformation::kNone ? 11 : d == Deformation::kAll ? 15 : 13;
 }
@@ -377,6 +399,41 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
       if (stopped) break;
     }
     if (!improved) break;
+  }
+  // 4. A wider search when the fit leaves a share of the dense points unexplained: on views of one
+  // side the right basin is often one no kept start led to (the points' box sits on the seen side,
+  // and the first looks rank starts poorly there). All nine starts, and the box doubled towards
+  // each side of each principal axis, get a first look; the best get the rest of the screening and
+  // are refined, and one that beats the fit replaces it. Over 300 trials: half views 93 -> 95 %,
+  // patches 97 -> 98 %, the others unchanged; it runs on a few clean partial views and on more
+  // with outliers (the 40 % row: median CPU 4.7 -> 4.8 ms, 95th percentile 6.8 -> 16 ms).
+  if (!deformed && !stopped && !options.initial && std::sqrt(best_score) >= kExactFit * scale &&
+      unexplained_share(scoring, outcome.parameters, kExactFit * scale) > kUnexplainedShare) {
+    std::vector<Parameters> wider = detail::initial_guesses(frame);
+    for (int axis = 0; axis < 3; ++axis)
+      for (const double direction : {-1.0, 1.0})
+        for (const Parameters& g : detail::shifted_guesses(frame, axis, direction)) wider.push_back(g);
+    std::vector<Screened> looked;
+    for (const Parameters& g : wider) {
+      if (stopped) break;
+      looked.push_back(screen_first(g, outliers));
+      looked.back().score = score(looked.back().parameters);
+    }
+    const auto by_score = [](const Screened& x, const Screened& y) { return x.score < y.score; };
+    const std::size_t screened = std::min(looked.size(), 2 * kWiderRefined);
+    std::partial_sort(looked.begin(), looked.begin() + static_cast<std::ptrdiff_t>(screened), looked.end(), by_score);
+    for (std::size_t i = 0; i < screened && !stopped; ++i) screen_rest(looked[i]);
+    std::sort(looked.begin(), looked.begin() + static_cast<std::ptrdiff_t>(screened), by_score);
+    for (std::size_t i = 0; i < std::min(screened, kWiderRefined) && !stopped; ++i) {
+      detail::OutlierModel om = outliers;   // as the best start's refinement began
+      auto trial = refine(looked[i].parameters, om, start_index++);
+      stopped = trial.stop_reason == "stopped by callback";
+      if (const double sc = score(trial.parameters); sc < 0.98 * best_score) {
+        best_score = sc;
+        outcome = trial;
+        refined_outliers = om;
+      }
+    }
   }
   outliers = refined_outliers;
 

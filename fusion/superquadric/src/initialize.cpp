@@ -63,18 +63,23 @@ std::vector<Parameters> initial_guesses(const PrincipalFrame& f) {
   return guesses;
 }
 
+std::vector<Parameters> shifted_guesses(const PrincipalFrame& f, int axis, double direction) {
+  const double extent = std::max(f.high[axis] - f.low[axis], 1e-300);
+  PrincipalFrame g = f;
+  g.centre = f.centre + (direction >= 0 ? 0.5 : -0.5) * extent * f.axes.col(axis);
+  g.high[axis] = extent;
+  g.low[axis] = -extent;
+  auto guesses = initial_guesses(g);
+  guesses.resize(3);   // the ellipsoids come first
+  return guesses;
+}
+
 std::vector<Parameters> one_sided_guesses(const PrincipalFrame& f, const Eigen::Vector3d& centre) {
   const Eigen::Vector3d shift = f.axes.transpose() * (centre - f.centre);
   const Eigen::Vector3d extent = (f.high - f.low).cwiseMax(1e-300);
   int k = 0;
   shift.cwiseAbs().cwiseQuotient(extent).maxCoeff(&k);
-  PrincipalFrame g = f;
-  g.centre = f.centre + (shift[k] >= 0 ? 0.5 : -0.5) * extent[k] * f.axes.col(k);
-  g.high[k] = extent[k];
-  g.low[k] = -extent[k];
-  auto guesses = initial_guesses(g);
-  guesses.resize(3);   // the ellipsoids come first
-  return guesses;
+  return shifted_guesses(f, k, shift[k]);
 }
 
 Parameters switched_cross_section(const Parameters& p) {

@@ -23,9 +23,13 @@ PrincipalFrame principal_frame(std::span<const Eigen::Vector3d> points);
 /// ellipsoid (e1 = e2 = 1), a rounded box (0.5) and a pinched shape (1.5); ellipsoids first.
 std::vector<Parameters> initial_guesses(const PrincipalFrame& frame);
 
-/// Starts for a view of one side of the part: the box doubled along the principal axis on which
-/// `centre` lies furthest from the box centre (relative to the box's extent there), and moved
-/// half its extent towards it; the three ellipsoid axis assignments.
+/// Starts for a view of one side of the part: the box doubled along principal axis `axis` and
+/// moved half its extent towards the high (direction >= 0) or low side; the three ellipsoid axis
+/// assignments.
+std::vector<Parameters> shifted_guesses(const PrincipalFrame& frame, int axis, double direction);
+
+/// shifted_guesses along the principal axis on which `centre` lies furthest from the box centre
+/// (relative to the box's extent there), towards it.
 std::vector<Parameters> one_sided_guesses(const PrincipalFrame& frame, const Eigen::Vector3d& centre);
 
 /// The same surface (nearly) with the xy cross-section's exponent mirrored, e2 -> 2 - e2, the

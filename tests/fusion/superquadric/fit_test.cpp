@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -313,4 +314,24 @@ TEST(SuperquadricFit, StatisticsOnASpreadSubsetAgreeWithAllPoints) {
   EXPECT_NEAR(b.inlier_fraction, a.inlier_fraction, 0.02);
   some.statistics_points = -1;
   EXPECT_FALSE(some.validate().empty());
+}
+
+TEST(SuperquadricFit, AWiderSearchRecoversHalfViewsTheFirstStartsMiss) {
+  // Half views of the EMS benchmark (seed 2026) where the nine starts and the second chance all
+  // led to a wrong basin that leaves a share of the points unexplained; the wider search (all
+  // starts, and the box doubled towards each side of each principal axis) finds the right one.
+  const sq::bench::Setting half{"half", sq::bench::View::kHalf, 0, 0};
+  const std::vector<int> missed = {25, 70, 74, 156, 187, 218};
+  std::mt19937 rng(2026);
+  int recovered = 0;
+  for (int t = 0; t <= missed.back(); ++t) {
+    const auto shape = sq::bench::make_shape(rng, half, false);
+    if (std::find(missed.begin(), missed.end(), t) == missed.end()) continue;
+    const double cd = sq::bench::surface_chamfer(shape.truth, sq::fit_superquadric(shape.points).parameters);
+    recovered += cd < 0.1;
+    if (cd >= 0.1) std::printf("half view %d: Chamfer %.3f\n", t, cd);
+  }
+  // All six on x86-64 (without the wider search: none); the start search depends on the last bits
+  // of exp and log, so another platform may lose one.
+  EXPECT_GE(recovered, 5);
 }
