@@ -1,7 +1,8 @@
 # sfc_dds: a small C++ layer over the Cyclone DDS C API for the report topics: participant (with a
 # Cyclone XML config file), typed topics, writers per set of partitions, readers, waitsets over
 # several readers, reliable + transient-local QoS, and DdsError carrying the failing call and
-# dds_strretcode's text.
+# dds_strretcode's text. The superquadric report topic has a Cyclone sertype of our own
+# (report_sertype.cpp, report_codec.cpp: the idlc type's XCDR bytes straight from/to the C++ value).
 find_package(CycloneDDS REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)   # to check an identity's key against its certificate
 
@@ -11,7 +12,9 @@ add_library(sfc_dds
   src/qos.cpp
   src/endpoint.cpp
   src/waitset.cpp
-  src/security.cpp)
+  src/security.cpp
+  src/report_codec.cpp
+  src/report_sertype.cpp)
 add_library(sfc::dds ALIAS sfc_dds)
 target_link_libraries(sfc_dds PUBLIC sfc::idl CycloneDDS::ddsc PRIVATE OpenSSL::Crypto)
 target_include_directories(sfc_dds PUBLIC

@@ -15,7 +15,9 @@
 // - listener: through sfc_dds with Reader::on_data on both sides, the next ping written from the
 //   pong's callback, compared with ddsperf's ping/pong in its listener mode (run only then).
 // The bench also prints each type's serialization cost in Cyclone per hop (no networking), timed
-// over --cost-rounds conversions (0: skip, e.g. under perf stat).
+// over --cost-rounds conversions (0: skip, e.g. under perf stat), also for the report on sfc_dds's
+// own sertype (what the sfc and listener modes use; SFC_DDS_REPORT_SERTYPE=idlc in the environment
+// puts both processes of those modes on the idlc type instead).
 //
 // Both sides measure the same quantities the same way (ddsperf.c: a ping's latency is
 // (time the pong was taken - the ping's source timestamp) / 2, each side one thread waiting on a
@@ -270,7 +272,9 @@ void print_conversion_cost(const idl::SuperquadricReport& report) {
     asm volatile("" : : "r"(&back) : "memory");
   }
   const double take_ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / kRounds;
-  std::printf("sfc_dds conversion per report (no DDS): write side %.0f ns, take side %.0f ns\n", write_ns, take_ns);
+  std::printf("sfc_dds conversion per report on the idlc path (SFC_DDS_REPORT_SERTYPE=idlc; no DDS): write side "
+              "%.0f ns, take side %.0f ns\n",
+              write_ns, take_ns);
 }
 
 // The same for a blob: writing borrows the bytes, taking copies them once into the reused value.
@@ -514,6 +518,13 @@ static_assert(sizeof(sfc_bench_ReportKeyU64) == sizeof(sfc_report_SuperquadricRe
               sizeof(sfc_bench_ReportNoKey) == sizeof(sfc_report_SuperquadricReport) &&
               offsetof(sfc_bench_ReportNoKey, unexplained_points_draco) ==
                   offsetof(sfc_report_SuperquadricReport, unexplained_points_draco));
+// The same three conversions on sfc_dds's own sertype for the report (the C++ value straight to
+// and from the bytes; sfc_dds's validation not included).
+bench::TypeCost sertype_cost(const ddsi_sertype* type, const idl::SuperquadricReport& report, int rounds) {
+  idl::SuperquadricReport back;
+  return bench::conversion_cost(type, &report, &back, rounds);
+}
+
 std::uint32_t print_type_costs(dds_domainid_t domain, std::uint32_t parts, int rounds) {
   dds::Participant participant({.domain_id = domain, .config_file = SFC_DDS_LOOPBACK_CONFIG});
   const auto report = test::sample_report(0, parts);
@@ -531,16 +542,25 @@ std::uint32_t print_type_costs(dds_domainid_t domain, std::uint32_t parts, int r
   flat.baggage._buffer = baggage.data();
   flat.baggage._length = flat.baggage._maximum = static_cast<std::uint32_t>(baggage.size());
   const bench::TypeCost theirs = bench::type_cost(pp, &sfc_bench_FlatPing_desc, "SfcBenchCostFlat", flat, rounds);
+  const dds::Topic<idl::SuperquadricReport> sfc_topic(participant);   // sfc_dds's own sertype, unless disabled
+  const bench::TypeCost own =
+      sfc_topic.own_sertype() != nullptr ? sertype_cost(sfc_topic.own_sertype(), report, rounds) : bench::TypeCost{};
   const std::pair<const char*, bench::TypeCost> rows[] = {{"report type (string key)", ours},
                                                           {"report layout, u64 key  ", keyed_u64},
                                                           {"report layout, no key   ", unkeyed},
-                                                          {"flat type (ddsperf-like)", theirs}};
-  for (const auto& [name, c] : rows)
+                                                          {"flat type (ddsperf-like)", theirs},
+                                                          {"report, sfc_dds sertype ", own}};
+  for (const auto& [name, c] : rows) {
+    if (c.serialized_bytes == 0) continue;
     std::printf("Cyclone per hop, %s (%u B serialized, no I/O): serialize %.0f ns + from bytes %.0f ns + "
                 "deserialize %.0f ns = %.2f us\n",
                 name, c.serialized_bytes, c.serialize_ns, c.from_bytes_ns, c.to_sample_ns, c.per_hop_ns() / 1e3);
+  }
   std::printf("report type minus flat type: %.2f us per hop (the latency figure, a round trip / 2, is one hop)\n",
               (ours.per_hop_ns() - theirs.per_hop_ns()) / 1e3);
+  if (own.serialized_bytes != 0)
+    std::printf("report on sfc_dds's sertype minus flat type: %.2f us per hop\n",
+                (own.per_hop_ns() - theirs.per_hop_ns()) / 1e3);
   return ours.serialized_bytes;
 }
 

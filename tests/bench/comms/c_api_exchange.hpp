@@ -94,23 +94,12 @@ struct TypeCost {
   double per_hop_ns() const { return serialize_ns + from_bytes_ns + to_sample_ns; }
 };
 
-// Writes `sample` to a reader in the same participant to get Cyclone's serdata for it (and its
-// sertype), then times the three conversions every hop of the exchange does, in a tight loop.
-template <class Wire>
-TypeCost type_cost(dds_entity_t participant, const dds_topic_descriptor_t* descriptor, const char* topic_name,
-                   const Wire& sample, int rounds) {
+// Times, in a tight loop, the three conversions every hop of an exchange does on sertype `type`:
+// `sample` to a serdata, its bytes to a serdata, and a serdata into `into` (a sample reused).
+inline TypeCost conversion_cost(const ddsi_sertype* type, const void* sample, void* into, int rounds) {
   TypeCost cost;
-  const dds::QosOptions qos{.transient_local = false, .history_depth = 1};
-  CApiSide side(participant, descriptor, topic_name, "local-cost", "local-cost", qos);
-  dds_write(side.writer, &sample);
-  ddsi_serdata* sd = nullptr;
-  dds_sample_info_t info;
-  for (int tries = 0; tries < 100 && sd == nullptr; ++tries) {
-    side.wait(DDS_MSECS(100));
-    if (dds_takecdr(side.reader, &sd, 1, &info, 0) != 1) sd = nullptr;
-  }
+  ddsi_serdata* sd = ddsi_serdata_from_sample(type, SDK_DATA, sample);
   if (sd == nullptr) return cost;
-  const ddsi_sertype* type = sd->type;
   const std::uint32_t size = ddsi_serdata_size(sd);
   cost.serialized_bytes = size - 4;
   std::vector<unsigned char> bytes(size);
@@ -120,7 +109,7 @@ TypeCost type_cost(dds_entity_t participant, const dds_topic_descriptor_t* descr
     return std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / rounds;
   };
   auto t0 = Clock::now();
-  for (int i = 0; i < rounds; ++i) ddsi_serdata_unref(ddsi_serdata_from_sample(type, SDK_DATA, &sample));
+  for (int i = 0; i < rounds; ++i) ddsi_serdata_unref(ddsi_serdata_from_sample(type, SDK_DATA, sample));
   cost.serialize_ns = ns_per(t0);
   ddsrt_iovec_t iov;
   iov.iov_base = bytes.data();
@@ -128,11 +117,31 @@ TypeCost type_cost(dds_entity_t participant, const dds_topic_descriptor_t* descr
   t0 = Clock::now();
   for (int i = 0; i < rounds; ++i) ddsi_serdata_unref(ddsi_serdata_from_ser_iov(type, SDK_DATA, 1, &iov, size));
   cost.from_bytes_ns = ns_per(t0);
-  void* into = dds_alloc(descriptor->m_size);
-  std::memset(into, 0, descriptor->m_size);
   t0 = Clock::now();
   for (int i = 0; i < rounds; ++i) ddsi_serdata_to_sample(sd, into, nullptr, nullptr);
   cost.to_sample_ns = ns_per(t0);
+  ddsi_serdata_unref(sd);
+  return cost;
+}
+
+// The conversion costs of an idlc type: writes `sample` to a reader in the same participant to
+// get Cyclone's sertype for it (there is no public call that returns a topic's sertype).
+template <class Wire>
+TypeCost type_cost(dds_entity_t participant, const dds_topic_descriptor_t* descriptor, const char* topic_name,
+                   const Wire& sample, int rounds) {
+  const dds::QosOptions qos{.transient_local = false, .history_depth = 1};
+  CApiSide side(participant, descriptor, topic_name, "local-cost", "local-cost", qos);
+  dds_write(side.writer, &sample);
+  ddsi_serdata* sd = nullptr;
+  dds_sample_info_t info;
+  for (int tries = 0; tries < 100 && sd == nullptr; ++tries) {
+    side.wait(DDS_MSECS(100));
+    if (dds_takecdr(side.reader, &sd, 1, &info, 0) != 1) sd = nullptr;
+  }
+  if (sd == nullptr) return {};
+  void* into = dds_alloc(descriptor->m_size);
+  std::memset(into, 0, descriptor->m_size);
+  const TypeCost cost = conversion_cost(sd->type, &sample, into, rounds);
   dds_sample_free(into, descriptor, DDS_FREE_ALL);
   ddsi_serdata_unref(sd);
   return cost;

@@ -17,6 +17,18 @@ target_compile_definitions(test_dds_endpoints PRIVATE
 add_dependencies(test_dds_endpoints test_dds_peer_publisher)
 gtest_discover_tests(test_dds_endpoints TEST_PREFIX "dds." PROPERTIES LABELS dds)
 
+# The report topic's own sertype against Cyclone's idlc serializer (it uses sfc_dds's private
+# headers in comms/dds/src and the peer publisher on both serialization paths).
+add_executable(test_dds_report_sertype test_report_sertype.cpp)
+target_link_libraries(test_dds_report_sertype PRIVATE sfc::dds GTest::gtest_main)
+target_include_directories(test_dds_report_sertype PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../idl/support
+  ${PROJECT_SOURCE_DIR}/comms/dds/src)
+target_compile_definitions(test_dds_report_sertype PRIVATE
+  SFC_DDS_LOOPBACK_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../../configs/dds/loopback.xml"
+  SFC_DDS_PEER_PUBLISHER="$<TARGET_FILE:test_dds_peer_publisher>")
+add_dependencies(test_dds_report_sertype test_dds_peer_publisher)
+gtest_discover_tests(test_dds_report_sertype TEST_PREFIX "dds." PROPERTIES LABELS dds)
+
 # The subscriber tool (tools/listen): its library in-process, and the sfc-listen binary end to end.
 if(TARGET sfc-listen)
   find_package(nlohmann_json 3 REQUIRED)

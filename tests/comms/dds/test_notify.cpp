@@ -1,8 +1,5 @@
 // Reader::on_data: samples announced by Cyclone as they arrive, taken in the callback; a throwing
 // callback; stop_notifications; and a publisher in another process (the receive-thread path).
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <condition_variable>
 #include <mutex>
@@ -12,10 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "dds_test_environment.hpp"
+#include "peer_publisher_process.hpp"
 #include "sample_reports.hpp"
 #include "sfc/dds/endpoint.hpp"
-
-extern char** environ;
 
 using namespace sfc;
 using namespace std::chrono_literals;
@@ -115,32 +111,19 @@ TEST_F(DdsNotifyInProcess, StopNotificationsEndsTheCallsAndSamplesStayTakeable) 
 }
 
 TEST(DdsNotify, SamplesFromAnotherProcessAreAnnouncedOnCycloneThread) {
-  const auto options = test::loopback_participant();
-  dds::Participant participant(options);
+  dds::Participant participant(test::loopback_participant());
   dds::Topic<Report> topic(participant);
   dds::Reader<Report> reader(participant, topic, {"peer-notify"}, {.history_depth = 8});
   Seen seen;
   std::vector<dds::TakenSample<Report>> out;
   reader.on_data([&] { seen.take_from(reader, out); });
 
-  int in[2];
-  ASSERT_EQ(pipe(in), 0);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], 0);
-  posix_spawn_file_actions_addclose(&actions, in[1]);
-  const std::string domain = std::to_string(options.domain_id);
-  const char* argv[] = {SFC_DDS_PEER_PUBLISHER, domain.c_str(), options.config_file.c_str(), "peer-notify", "3", "8",
-                        nullptr};
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, SFC_DDS_PEER_PUBLISHER, &actions, nullptr, const_cast<char**>(argv), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  close(in[0]);
-  // The peer writes 1..3 (and serves them to a late match from its transient-local history).
-  const bool all = seen.wait_for([&] { return seen.sequences.size() >= 3; });
-  close(in[1]);   // the peer exits when its stdin closes
-  int status = 0;
-  waitpid(pid, &status, 0);
+  bool all = false;
+  {
+    // The peer writes 1..3 (and serves them to a late match from its transient-local history).
+    test::PeerPublisher peer({.partition = "peer-notify", .count = 3, .history_depth = 8});
+    all = seen.wait_for([&] { return seen.sequences.size() >= 3; });
+  }
   ASSERT_TRUE(all);
   EXPECT_EQ(seen.sequences, (std::vector<std::uint64_t>{1, 2, 3}));
   const std::lock_guard lock(seen.mutex);

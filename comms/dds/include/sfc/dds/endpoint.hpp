@@ -16,11 +16,16 @@
 //     for (auto& s : reader.take()) if (s.value) print(*s.value); else log(s.error);
 //
 // In steady state our side of write() and take(out) allocates nothing per sample (Cyclone's own
-// serialized samples aside): write() lays the value out as the C struct borrowing its strings and
-// buffers (a per-thread WireSample keeps the parts' array); take() gets Cyclone's received
-// serialized samples (dds_takecdr, no copy), deserializes each into one C struct the Reader keeps
-// (Cyclone reuses its strings and sequences) and copies that into the caller's values, and
-// take(out) reuses out's values and their storage. The caller's thread does the wait and the take:
+// serialized samples aside). The superquadric report topic has a Cyclone sertype of our own
+// (src/report_sertype.cpp): write() hands Cyclone the value itself, which our serdata writes
+// straight to the XCDR bytes the idlc type produces, and take() gets the received serialized
+// samples (dds_takecdr, no copy) and decodes each straight into the caller's value, checking every
+// length. The other topics use the idlc type: write() lays the value out as the C struct borrowing
+// its strings and buffers (a per-thread WireSample keeps the parts' array); take() deserializes
+// each sample into one C struct the Reader keeps (Cyclone reuses its strings and sequences) and
+// copies that into the caller's values. take(out) reuses out's values and their storage.
+// Environment SFC_DDS_REPORT_SERTYPE=idlc puts the report topic on the idlc path as well (same
+// bytes on the wire; for comparisons). The caller's thread does the wait and the take:
 // no thread of ours sits between Cyclone's receive thread and the caller. Or, with on_data(), no
 // waiting thread at all: Cyclone's receive thread calls the caller's function as samples arrive.
 #pragma once
@@ -35,6 +40,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <dds/dds.h>
@@ -66,21 +72,43 @@ dds_entity_t create_data_waitset(dds_entity_t participant, dds_entity_t reader, 
 // Installs (fn != nullptr) or removes a DATA_AVAILABLE listener; removing waits for a running call.
 void set_data_listener(dds_entity_t reader, void (*fn)(dds_entity_t, void*), void* arg, const std::string& subject);
 std::string describe(const char* topic_name, const std::vector<std::string>& partitions);
+
+// The report topic's own sertype (src/report_sertype.cpp).
+template <class T>
+inline constexpr bool kHasOwnSertype = std::is_same_v<T, idl::SuperquadricReport>;
+bool report_sertype_enabled();   // false when SFC_DDS_REPORT_SERTYPE is 0, off or idlc
+// Creates the topic on our sertype; *used is the sertype the topic has (one per domain).
+dds_entity_t create_report_topic(dds_entity_t participant, const char* name, const ddsi_sertype** used);
+bool is_report_serdata(const ddsi_serdata& serdata);
+// Decodes a received sample into `into` (reusing its storage) and validates it; throws MalformedSample.
+void read_report(const ddsi_serdata& serdata, idl::SuperquadricReport& into);
+// Writes the bytes idlc would make of `wire` (part_count as the struct has it), unvalidated.
+void write_report_wire(dds_entity_t writer, const ddsi_sertype* sertype, const sfc_report_SuperquadricReport& wire,
+                       const std::string& subject);
 }  // namespace detail
 
 template <class T>
 class Topic {
  public:
   using Traits = idl::TopicTraits<T>;
-  explicit Topic(const Participant& participant)
-      : handle_(detail::create_topic(participant.handle(), Traits::descriptor(), Traits::topic_name)) {}
+  explicit Topic(const Participant& participant) : handle_(create(participant.handle(), sertype_)) {}
   Topic(const Topic&) = delete;
   Topic& operator=(const Topic&) = delete;
   ~Topic() { dds_delete(handle_); }
   dds_entity_t handle() const { return handle_; }
   static const char* name() { return Traits::topic_name; }
+  // Our own sertype when the topic has one (the report topic), else nullptr (the idlc type's).
+  const ddsi_sertype* own_sertype() const { return sertype_; }
 
  private:
+  static dds_entity_t create(dds_entity_t participant, const ddsi_sertype*& sertype) {
+    if constexpr (detail::kHasOwnSertype<T>) {
+      if (detail::report_sertype_enabled()) return detail::create_report_topic(participant, Traits::topic_name, &sertype);
+    }
+    return detail::create_topic(participant, Traits::descriptor(), Traits::topic_name);
+  }
+
+  const ddsi_sertype* sertype_ = nullptr;   // before handle_: create() sets it
   dds_entity_t handle_;
 };
 
@@ -91,7 +119,8 @@ class Writer {
   Writer(const Participant& participant, const Topic<T>& topic, std::vector<std::string> partitions,
          const QosOptions& qos = {})
       : subject_(detail::describe(Traits::topic_name, partitions)),
-        handle_(detail::create_writer(participant.handle(), topic.handle(), Traits::topic_name, partitions, qos)) {}
+        handle_(detail::create_writer(participant.handle(), topic.handle(), Traits::topic_name, partitions, qos)),
+        sertype_(topic.own_sertype()) {}
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
   ~Writer() { dds_delete(dds_get_parent(handle_)); }
@@ -100,12 +129,27 @@ class Writer {
   // timed out on a full history).
   void write(const T& value) {
     idl::validate(value);
+    if constexpr (detail::kHasOwnSertype<T>) {
+      if (sertype_ != nullptr) {   // our sertype serializes the value itself
+        detail::write(handle_, &value, subject_);
+        return;
+      }
+    }
     // One per thread and type, reused: its borrowed pointers are only read during this write.
     thread_local idl::WireSample<T> wire;
     detail::write(handle_, wire.assign(value), subject_);
   }
   // Writes a wire struct as is, without validation: for tests and for forwarding foreign samples.
-  void write_wire(const typename Traits::wire_type& wire) { detail::write(handle_, &wire, subject_); }
+  // On our sertype: the bytes idlc makes of it, forged counts and all.
+  void write_wire(const typename Traits::wire_type& wire) {
+    if constexpr (detail::kHasOwnSertype<T>) {
+      if (sertype_ != nullptr) {
+        detail::write_report_wire(handle_, sertype_, wire, subject_);
+        return;
+      }
+    }
+    detail::write(handle_, &wire, subject_);
+  }
 
   std::uint32_t matched_readers() const { return detail::matched_subscriptions(handle_); }
   bool wait_for_readers(std::uint32_t count, std::chrono::milliseconds timeout) const {
@@ -121,6 +165,7 @@ class Writer {
  private:
   std::string subject_;
   dds_entity_t handle_;
+  const ddsi_sertype* sertype_;   // the topic's own sertype, or nullptr
 };
 
 // One taken sample: a value, or the reason it was rejected.
@@ -238,6 +283,19 @@ class Reader {
   }
 
   void convert(const ddsi_serdata& serdata, TakenSample<T>& sample) {
+    if constexpr (detail::kHasOwnSertype<T>) {
+      if (detail::is_report_serdata(serdata)) {   // straight from the bytes into the value
+        try {
+          if (!sample.value) sample.value.emplace();
+          detail::read_report(serdata, *sample.value);
+          sample.error.clear();
+        } catch (const idl::MalformedSample& e) {
+          sample.value.reset();
+          sample.error = e.what();
+        }
+        return;
+      }
+    }
     if (!wire_) {
       wire_.reset(static_cast<Wire*>(dds_alloc(sizeof(Wire))));
       std::memset(static_cast<void*>(wire_.get()), 0, sizeof(Wire));
