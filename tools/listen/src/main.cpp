@@ -195,11 +195,11 @@ int main(int argc, char** argv) {
       take_all();
     }
     if (stop_requested != 0) {
-      // Cyclone acknowledges a sample when it arrives, not when it is taken, and a brick's spool
-      // lets go of what every reader acknowledged. So a stop takes the spooled streams and deletes
-      // their readers straight away, before the slower work of showing what was taken: a report
-      // arriving between the last take and the deletion would be acknowledged and never shown
-      // (deleting the four readers in turn took long enough for that under load).
+      // Cyclone acknowledges a sample when it arrives, not when it is taken: a report arriving
+      // between the last take and the readers' deletion is acknowledged to its brick and never
+      // shown. So a stop takes the spooled streams and deletes their readers at once, before the
+      // slower work of showing what was taken; the bricks' ack_hold (they keep what a reader that
+      // left soon after acknowledged) covers what still slips through.
       auto last_reports = take_everything(*reports);
       reports.reset();
       auto last_alarms = take_everything(*alarms);
