@@ -13,7 +13,7 @@ using Report = idl::SuperquadricReport;
 
 TEST(DdsCrossProcess, LateReaderInAnotherProcessGetsLatestReportsInItsPartitionOnly) {
   test::PeerPublisher peer({.partition = "operator", .count = 10, .history_depth = 4});
-  ASSERT_EQ(peer.read_line(), "published 10\n");
+  ASSERT_EQ(peer.read_line(), "published 10");
 
   dds::Participant participant(test::loopback_participant());
   dds::Topic<Report> topic(participant);

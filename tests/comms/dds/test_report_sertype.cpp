@@ -415,7 +415,7 @@ TEST(ReportSertype, MatchesIdlcTypedEndpointsInAnotherProcess) {
   dds::Participant participant(test::loopback_participant());
   {
     test::PeerPublisher peer({.partition = "idlc-peer", .count = 3, .idlc = true});
-    ASSERT_EQ(peer.read_line(), "published 3\n");
+    ASSERT_EQ(peer.read_line(), "published 3");
     dds::Topic<Report> topic(participant);
     dds::Reader<Report> reader(participant, topic, {"idlc-peer"});   // transient-local: gets the history
     std::vector<dds::TakenSample<Report>> got;
@@ -431,7 +431,7 @@ TEST(ReportSertype, MatchesIdlcTypedEndpointsInAnotherProcess) {
   }
   {
     test::PeerPublisher peer({.partition = "sfc-peer", .count = 3});
-    ASSERT_EQ(peer.read_line(), "published 3\n");
+    ASSERT_EQ(peer.read_line(), "published 3");
     const dds_entity_t idlc_topic = dds::check(dds_create_topic(participant.handle(), idl::TopicTraits<Report>::descriptor(),
                                                                 dds::Topic<Report>::name(), nullptr, nullptr),
                                                "dds_create_topic", "idlc");
@@ -465,7 +465,7 @@ TEST(ReportSertype, FragmentedReportsFromAnotherProcessArriveIntact) {
   for (const bool idlc : {false, true}) {
     const std::string partition = idlc ? "large-idlc" : "large-sfc";
     test::PeerPublisher peer({.partition = partition, .count = 2, .draco_bytes = kDracoBytes, .idlc = idlc});
-    ASSERT_EQ(peer.read_line(), "published 2\n");
+    ASSERT_EQ(peer.read_line(), "published 2");
     dds::Reader<Report> reader(participant, topic, {partition});
     std::vector<dds::TakenSample<Report>> got;
     for (int i = 0; i < 1000 && got.size() < 2; ++i) {

@@ -9,6 +9,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,8 +20,10 @@ namespace sfc::test {
 
 class PeerProcess {
  public:
-  // With `with_stderr` its stderr goes to the same pipe as its stdout.
-  explicit PeerProcess(const std::vector<std::string>& argv, bool with_stderr = false) {
+  // With `with_stderr` its stderr goes to the same pipe as its stdout. `env` (NAME=value entries)
+  // replaces the test's environment when given.
+  explicit PeerProcess(const std::vector<std::string>& argv, bool with_stderr = false,
+                       const std::optional<std::vector<std::string>>& env = std::nullopt) {
     std::signal(SIGPIPE, SIG_IGN);   // a peer that died must fail the test, not kill it
     int in[2], out[2];
     if (pipe(in) != 0 || pipe(out) != 0) throw std::runtime_error("pipe failed");
@@ -34,7 +37,13 @@ class PeerProcess {
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
-    const int rc = posix_spawn(&pid_, argv.at(0).c_str(), &actions, nullptr, args.data(), environ);
+    std::vector<char*> envp;
+    if (env) {
+      for (const auto& e : *env) envp.push_back(const_cast<char*>(e.c_str()));
+      envp.push_back(nullptr);
+    }
+    const int rc = posix_spawn(&pid_, argv.at(0).c_str(), &actions, nullptr, args.data(),
+                               env ? envp.data() : environ);
     posix_spawn_file_actions_destroy(&actions);
     close(in[0]);
     close(out[1]);
