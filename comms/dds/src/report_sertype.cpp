@@ -316,36 +316,6 @@ ddsi_sertype_ops make_sertype_ops() {
 const ddsi_serdata_ops kSerdataOps = make_serdata_ops();
 const ddsi_sertype_ops kSertypeOps = make_sertype_ops();
 
-// A C struct as the C++ value it describes, without validation: write_wire forwards what it is given.
-void copy_wire(const sfc_report_SuperquadricReport& w, Report& v) {
-  auto str = [](const char* s) { return s != nullptr ? std::string(s) : std::string(); };
-  v.brick_id = str(w.brick_id);
-  v.sequence_number = w.sequence_number;
-  v.scan_id = w.scan_id;
-  v.time_ns = w.time_ns;
-  v.pass.vehicle_id = str(w.pass.vehicle_id);
-  v.pass.pass_id = str(w.pass.pass_id);
-  v.pass.pass_index = w.pass.pass_index;
-  v.pass.speed_m_per_s = w.pass.speed_m_per_s;
-  std::copy(w.sensor_pose.position, w.sensor_pose.position + 3, v.sensor_pose.position.begin());
-  std::copy(w.sensor_pose.orientation, w.sensor_pose.orientation + 4, v.sensor_pose.orientation.begin());
-  std::copy(w.quantization.origin, w.quantization.origin + idl::kParameterCount, v.quantization.origin.begin());
-  std::copy(w.quantization.step, w.quantization.step + idl::kParameterCount, v.quantization.step.begin());
-  v.parts.resize(w.parts._buffer != nullptr ? w.parts._length : 0);
-  for (std::size_t i = 0; i < v.parts.size(); ++i) {
-    const auto& wp = w.parts._buffer[i];
-    auto& p = v.parts[i];
-    p.label = wp.label;
-    std::copy(wp.codes, wp.codes + idl::kParameterCount, p.codes.begin());
-    p.residual = {wp.residual.mean_m, wp.residual.median_m, wp.residual.p95_m, wp.residual.inlier_fraction};
-    p.point_count = wp.point_count;
-  }
-  v.unexplained_point_count = w.unexplained_point_count;
-  const auto& draco = w.unexplained_points_draco;
-  if (draco._buffer != nullptr) v.unexplained_points_draco.assign(draco._buffer, draco._buffer + draco._length);
-  else v.unexplained_points_draco.clear();
-}
-
 bool env_disables_sertype() {
   const char* v = std::getenv("SFC_DDS_REPORT_SERTYPE");
   return v != nullptr && (std::strcmp(v, "0") == 0 || std::strcmp(v, "off") == 0 || std::strcmp(v, "idlc") == 0);
@@ -404,7 +374,7 @@ void read_report(const ddsi_serdata& serdata, idl::SuperquadricReport& into) {
 void write_report_wire(dds_entity_t writer, const ddsi_sertype* sertype, const sfc_report_SuperquadricReport& wire,
                        const std::string& subject) {
   thread_local Report value;   // reused: write_wire forwards samples one after another
-  copy_wire(wire, value);
+  idl::copy_from_wire(wire, value);
   ReportSerdata* d = allocate(sertype, SDK_DATA, encoded_report_size(value));
   if (d == nullptr) throw DdsError(DDS_RETCODE_OUT_OF_RESOURCES, "write_wire(" + subject + "): out of memory");
   encode_report(value, wire.part_count, d->bytes());

@@ -158,14 +158,7 @@ const sfc_report_GeometryBlob* WireSample<GeometryBlob>::assign(const GeometryBl
   return &wire_;
 }
 
-void from_wire(const sfc_report_SuperquadricReport& w, SuperquadricReport& v) {
-  if (w.part_count != w.parts._length) {
-    std::ostringstream msg;
-    msg << "SuperquadricReport " << describe(w.brick_id, w.sequence_number) << ": part_count = "
-        << w.part_count << " but the sample carries " << w.parts._length
-        << " parts. Violated constraint: part_count == length(parts)";
-    throw MalformedSample(msg.str());
-  }
+void copy_from_wire(const sfc_report_SuperquadricReport& w, SuperquadricReport& v) {
   copy_into(w.brick_id, v.brick_id);
   v.sequence_number = w.sequence_number;
   v.scan_id = w.scan_id;
@@ -177,8 +170,8 @@ void from_wire(const sfc_report_SuperquadricReport& w, SuperquadricReport& v) {
   v.sensor_pose = from_wire_pose(w.sensor_pose);
   std::copy(w.quantization.origin, w.quantization.origin + kParameterCount, v.quantization.origin.begin());
   std::copy(w.quantization.step, w.quantization.step + kParameterCount, v.quantization.step.begin());
-  v.parts.resize(w.parts._length);
-  for (std::uint32_t i = 0; i < w.parts._length; ++i) {
+  v.parts.resize(w.parts._buffer != nullptr ? w.parts._length : 0);
+  for (std::size_t i = 0; i < v.parts.size(); ++i) {
     const auto& wp = w.parts._buffer[i];
     auto& p = v.parts[i];
     p.label = wp.label;
@@ -188,6 +181,17 @@ void from_wire(const sfc_report_SuperquadricReport& w, SuperquadricReport& v) {
   }
   v.unexplained_point_count = w.unexplained_point_count;
   copy_into(w.unexplained_points_draco, v.unexplained_points_draco);
+}
+
+void from_wire(const sfc_report_SuperquadricReport& w, SuperquadricReport& v) {
+  if (w.part_count != w.parts._length) {
+    std::ostringstream msg;
+    msg << "SuperquadricReport " << describe(w.brick_id, w.sequence_number) << ": part_count = "
+        << w.part_count << " but the sample carries " << w.parts._length
+        << " parts. Violated constraint: part_count == length(parts)";
+    throw MalformedSample(msg.str());
+  }
+  copy_from_wire(w, v);
   validate(v);
 }
 

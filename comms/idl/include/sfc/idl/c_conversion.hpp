@@ -134,5 +134,7 @@ void from_wire(const sfc_report_SuperquadricReport& wire, SuperquadricReport& in
 void from_wire(const sfc_report_Alarm& wire, Alarm& into);
 void from_wire(const sfc_report_BrickHealth& wire, BrickHealth& into);
 void from_wire(const sfc_report_GeometryBlob& wire, GeometryBlob& into);
+// The copy alone, without any check: for forwarding a struct as it is (Writer::write_wire).
+void copy_from_wire(const sfc_report_SuperquadricReport& wire, SuperquadricReport& into);
 
 }  // namespace sfc::idl
