@@ -46,11 +46,25 @@ std::string summary(const sfc::Frame& f) {
       return buf;
     }
     case SFC_FRAME_SUPERQUADRIC_SET: {
-      std::string s = std::to_string(f.superquadric_set().parts().size()) + " parts:";
-      for (const auto& p : f.superquadric_set().parts()) {
-        std::snprintf(buf, sizeof buf, " [label %d, %u points, size %.3g %.3g %.3g, eps %.2g %.2g, residual %.3g m]", p.label,
-                      p.point_count, p.params[0], p.params[1], p.params[2], p.params[3], p.params[4], p.residual_mean);
+      const auto set = f.superquadric_set();
+      std::string s = std::to_string(set.parts().size()) + " parts:";
+      if (const sfc_model_summary* m = set.summary()) {
+        std::snprintf(buf, sizeof buf, " (%u passes, coverage %.0f %%, registration %.2f mm, %u points unexplained)",
+                      m->passes, 100 * m->coverage, 1e3 * m->registration_rms, m->unexplained_points);
+        s = std::to_string(set.parts().size()) + " parts" + buf + ":";
+      }
+      for (size_t i = 0; i < set.parts().size(); ++i) {
+        const auto& p = set.parts()[i];
+        const char* kind = p.primitive == SFC_PRIMITIVE_PLANAR_PATCH ? "patch" : "superquadric";
+        std::snprintf(buf, sizeof buf, " [label %d %s, %u points, size %.3g %.3g %.3g, eps %.2g %.2g, residual %.3g m",
+                      p.label, kind, p.point_count, p.params[0], p.params[1], p.params[2], p.params[3], p.params[4],
+                      p.residual_mean);
         s += buf;
+        if (i < set.details().size()) {
+          std::snprintf(buf, sizeof buf, ", seen %.0f %%", 100 * set.details()[i].seen_fraction);
+          s += buf;
+        }
+        s += "]";
       }
       return s;
     }
@@ -83,9 +97,15 @@ class Console : public sfc::Module {
   void process(uint32_t input, const sfc::Frame& f) override {
     if (input == 1 || f.type() == SFC_FRAME_HEALTH) return print_health(f);
     if (f.type() != SFC_FRAME_ALARM && ++seen_ % every_ != 0) return;  // an alarm always prints
-    std::printf("[%.*s] %.*s #%" PRIu64 " %s: %s\n", static_cast<int>(f.brick_id().size()), f.brick_id().data(),
-                static_cast<int>(f.source().size()), f.source().data(), f.sequence(), sfc::layout::type_name(f.type()),
-                summary(f).c_str());
+    std::string inspection;
+    if (f.inspection_id() != 0)
+      inspection = " inspection " + std::to_string(f.inspection_id()) + " pass " + std::to_string(f.pass_index()) +
+                   ((f.inspection_flags() & SFC_PROVISIONAL) ? " (provisional)"
+                    : f.ends_inspection()                     ? " (final)"
+                                                              : "");
+    std::printf("[%.*s] %.*s #%" PRIu64 "%s %s: %s\n", static_cast<int>(f.brick_id().size()), f.brick_id().data(),
+                static_cast<int>(f.source().size()), f.source().data(), f.sequence(), inspection.c_str(),
+                sfc::layout::type_name(f.type()), summary(f).c_str());
     std::fflush(stdout);
   }
 

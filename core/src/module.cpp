@@ -256,7 +256,9 @@ void ModuleRunner::run() {
     take_pending_error();
     auto t0 = Clock::now();
     call_started_ns_ = steady_ns();
+    current_input_ = frame;
     sfc_status s = descriptor().process(instance_, input, frame);
+    current_input_ = nullptr;
     call_started_ns_ = 0;
     double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
     {
@@ -386,6 +388,13 @@ sfc_status ModuleRunner::emit(uint32_t output, sfc_frame* frame) {
   copy_text(frame->source, sizeof frame->source, name_ + "." + port.name);
   if (frame->sequence == 0) frame->sequence = ++out.sequence;
   if (frame->timestamp_ns == 0) frame->timestamp_ns = host_now_ns(this);
+  // A frame made from an input belongs to the input's inspection unless the plugin said otherwise
+  // (plugins older than ABI 1.2 cannot say).
+  if (const sfc_frame* input = current_input_.load(); frame->inspection_id == 0 && input && input != frame) {
+    frame->inspection_id = input->inspection_id;
+    frame->pass_index = input->pass_index;
+    frame->inspection_flags = input->inspection_flags;
+  }
   ++frames_out_;
   if (out.consumers.empty()) {
     frames::release(frame);

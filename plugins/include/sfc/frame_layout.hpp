@@ -106,8 +106,19 @@ inline std::optional<Array> array_after(uint64_t count) {
   l.total = end;
   return l;
 }
-inline std::optional<Array> superquadric_set(uint32_t count) {
-  return array_after<sfc_superquadric_set, sfc_superquadric_part>(count);
+struct SuperquadricSet {
+  Range parts, details, summary;
+  uint64_t total;
+};
+inline std::optional<SuperquadricSet> superquadric_set(uint32_t count, uint32_t flags = 0) {
+  SuperquadricSet l{};
+  uint64_t end = sizeof(sfc_superquadric_set);
+  bool ok = detail::append(end, l.parts, count, sizeof(sfc_superquadric_part)) &&
+            detail::append(end, l.details, (flags & SFC_HAS_PART_DETAILS) ? count : 0, sizeof(sfc_part_detail)) &&
+            detail::append(end, l.summary, (flags & SFC_HAS_MODEL_SUMMARY) ? 1 : 0, sizeof(sfc_model_summary));
+  if (!ok) return std::nullopt;
+  l.total = end;
+  return l;
 }
 inline std::optional<Array> encoded_report(uint64_t size) { return array_after<sfc_encoded_report, uint8_t>(size); }
 inline std::optional<Array> signal_1d(uint64_t count) { return array_after<sfc_signal_1d, double>(count); }
@@ -150,7 +161,7 @@ inline std::optional<uint64_t> required_size(uint32_t type, const void* payload,
       }
       break;
     case SFC_FRAME_SUPERQUADRIC_SET:
-      if (auto h = header(sfc_superquadric_set{})) return total(superquadric_set(h->count));
+      if (auto h = header(sfc_superquadric_set{})) return total(superquadric_set(h->count, h->flags));
       break;
     case SFC_FRAME_ENCODED_REPORT:
       if (auto h = header(sfc_encoded_report{})) return total(encoded_report(h->size));

@@ -50,7 +50,21 @@ typedef struct sfc_frame {
   sfc_pose pose;         /* sensor pose at acquisition, in the brick's frame */
   uint64_t payload_size; /* bytes */
   void* payload;         /* 16-byte aligned; writable only before emit() */
+  /* Since ABI 1.2 (the host allocates every frame, so these exist whatever ABI the plugin speaks).
+   * An inspection is one vehicle scanned in one or more passes. When a module emits a frame with
+   * inspection_id 0 while it processes an input frame, the host copies the three fields from that
+   * input, so 1.0/1.1 plugins carry inspections through unchanged. */
+  uint64_t inspection_id; /* 0: not part of an inspection */
+  uint32_t pass_index;    /* pass within the inspection, from 0 */
+  uint32_t inspection_flags; /* sfc_inspection_flag bits */
 } sfc_frame;
+
+/* sfc_frame.inspection_flags (ABI 1.2). */
+enum {
+  SFC_ENDS_PASS = 1u << 0,        /* the last frame of its pass */
+  SFC_ENDS_INSPECTION = 1u << 1,  /* the last frame of its inspection (implies SFC_ENDS_PASS) */
+  SFC_PROVISIONAL = 1u << 2       /* a result a later frame of the same inspection supersedes */
+};
 
 #define sfc_payload_align(n) (((n) + 7u) & ~(uint64_t)7u)
 
@@ -98,6 +112,14 @@ typedef struct sfc_mesh {
   uint32_t reserved;
 } sfc_mesh;
 
+/* What a fitted part's 15 parameters describe (ABI 1.2; 0 before). */
+typedef enum sfc_primitive {
+  SFC_PRIMITIVE_SUPERQUADRIC = 0, /* a free superquadric fit */
+  SFC_PRIMITIVE_PLANAR_PATCH = 1  /* a sheet: a box superquadric (e1 = e2 = 0.1) spanning the seen
+                                     rectangle of a plane, a3 = half its measured thickness; no
+                                     deformation. What a one-sided view of a sheet determines. */
+} sfc_primitive;
+
 /* One fitted part. params: a1 a2 a3, epsilon1 epsilon2, phi theta psi (Z-Y-Z Euler), tx ty tz,
  * taper kx ky, bending curvature k and bending angle alpha. */
 typedef struct sfc_superquadric_part {
@@ -109,13 +131,37 @@ typedef struct sfc_superquadric_part {
   double residual_p95;
   double inlier_fraction;
   uint32_t iterations;
-  uint32_t reserved;
+  uint32_t primitive;     /* sfc_primitive (ABI 1.2; 0 before) */
 } sfc_superquadric_part;
 
-/* SFC_FRAME_SUPERQUADRIC_SET.  Follows: sfc_superquadric_part part[count]. */
+/* Per part, what the data determined (ABI 1.2): follows the parts when SFC_HAS_PART_DETAILS. */
+typedef struct sfc_part_detail {
+  double seen_fraction;   /* share of the model's surface that has data within the fit's tolerance */
+  double area_m2;         /* area of the part's measured surface */
+  uint32_t prior_mask;    /* bit i set: parameter i (params order) came from a prior, not the data */
+  uint32_t reserved;
+} sfc_part_detail;
+
+/* The whole model a set describes (ABI 1.2): follows the details when SFC_HAS_MODEL_SUMMARY. */
+typedef struct sfc_model_summary {
+  double coverage;          /* seen share of the undercarriage's footprint, 0..1 */
+  double registration_rms;  /* m, point-to-plane RMS of the passes' registration; 0 with one pass */
+  double seen_area_m2;      /* area of the integrated surface */
+  uint32_t passes;          /* passes integrated */
+  uint32_t unexplained_points; /* model vertices no part explains */
+  sfc_pose vehicle_frame;   /* the vehicle frame (in which the parts are) in the brick's frame */
+} sfc_model_summary;
+
+enum {
+  SFC_HAS_PART_DETAILS = 1u << 0,
+  SFC_HAS_MODEL_SUMMARY = 1u << 1
+};
+
+/* SFC_FRAME_SUPERQUADRIC_SET.  Follows: sfc_superquadric_part part[count]; if SFC_HAS_PART_DETAILS
+ * sfc_part_detail detail[count]; if SFC_HAS_MODEL_SUMMARY one sfc_model_summary. */
 typedef struct sfc_superquadric_set {
   uint32_t count;
-  uint32_t reserved;
+  uint32_t flags; /* SFC_HAS_* above (ABI 1.2; 0 before) */
 } sfc_superquadric_set;
 
 /* SFC_FRAME_ENCODED_REPORT: bytes already in a wire format.  Follows: uint8_t data[size]. */

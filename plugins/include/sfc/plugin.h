@@ -33,7 +33,7 @@ extern "C" {
 #endif
 
 #define SFC_ABI_MAJOR 1
-#define SFC_ABI_MINOR 1
+#define SFC_ABI_MINOR 2
 
 /* The exported descriptor's symbol name, for dlsym. */
 #define SFC_PLUGIN_SYMBOL "sfc_plugin"

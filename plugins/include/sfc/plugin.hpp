@@ -146,12 +146,22 @@ class SuperquadricSetView {
  public:
   explicit SuperquadricSetView(const sfc_frame& f) {
     auto h = static_cast<const sfc_superquadric_set*>(f.payload);
-    parts_ = detail::span_at<const sfc_superquadric_part>(f.payload, layout::superquadric_set(h->count)->items);
+    const auto l = *layout::superquadric_set(h->count, h->flags);
+    parts_ = detail::span_at<const sfc_superquadric_part>(f.payload, l.parts);
+    details_ = detail::span_at<const sfc_part_detail>(f.payload, l.details);
+    if (h->flags & SFC_HAS_MODEL_SUMMARY)
+      summary_ = detail::span_at<const sfc_model_summary>(f.payload, l.summary).data();
   }
   std::span<const sfc_superquadric_part> parts() const { return parts_; }
+  // Empty, or one per part (ABI 1.2 producers that know what the data determined).
+  std::span<const sfc_part_detail> details() const { return details_; }
+  // Null unless the set describes a whole model (ABI 1.2).
+  const sfc_model_summary* summary() const { return summary_; }
 
  private:
   std::span<const sfc_superquadric_part> parts_;
+  std::span<const sfc_part_detail> details_;
+  const sfc_model_summary* summary_ = nullptr;
 };
 
 class EncodedReportView {
@@ -242,6 +252,12 @@ class Frame {
   int64_t timestamp_ns() const { return f_->timestamp_ns; }
   uint64_t frame_id() const { return f_->frame_id; }
   const sfc_pose& pose() const { return f_->pose; }
+  // The inspection it belongs to (ABI 1.2): 0 when none.
+  uint64_t inspection_id() const { return f_->inspection_id; }
+  uint32_t pass_index() const { return f_->pass_index; }
+  uint32_t inspection_flags() const { return f_->inspection_flags; }
+  bool ends_pass() const { return (f_->inspection_flags & (SFC_ENDS_PASS | SFC_ENDS_INSPECTION)) != 0; }
+  bool ends_inspection() const { return (f_->inspection_flags & SFC_ENDS_INSPECTION) != 0; }
   std::string_view brick_id() const { return detail::bounded(f_->brick_id, sizeof f_->brick_id); }
   std::string_view source() const { return detail::bounded(f_->source, sizeof f_->source); }
   std::span<const uint8_t> payload() const {
@@ -292,11 +308,18 @@ class OutFrame {
   void set_timestamp_ns(int64_t t) { f_->timestamp_ns = t; }
   void set_frame_id(uint64_t id) { f_->frame_id = id; }
   void set_pose(const sfc_pose& p) { f_->pose = p; }
-  // Carries timestamp, frame id and pose over from the frame this one was made from.
+  // Places the frame in an inspection (flags: SFC_ENDS_PASS, SFC_ENDS_INSPECTION, SFC_PROVISIONAL).
+  void set_inspection(uint64_t inspection_id, uint32_t pass_index, uint32_t flags = 0) {
+    f_->inspection_id = inspection_id;
+    f_->pass_index = pass_index;
+    f_->inspection_flags = flags;
+  }
+  // Carries timestamp, frame id, pose and inspection over from the frame this one was made from.
   void derive_from(const Frame& in) {
     f_->timestamp_ns = in.timestamp_ns();
     f_->frame_id = in.frame_id();
     f_->pose = in.pose();
+    set_inspection(in.inspection_id(), in.pass_index(), in.inspection_flags());
   }
   sfc_frame* release() { return std::exchange(f_, nullptr); }
 
@@ -401,15 +424,27 @@ class MeshOut : public OutFrame {
 
 class SuperquadricSetOut : public OutFrame {
  public:
-  SuperquadricSetOut(const sfc_host* h, uint32_t count)
-      : OutFrame(h, SFC_FRAME_SUPERQUADRIC_SET, detail::checked(layout::superquadric_set(count)).total) {
-    *header<sfc_superquadric_set>() = {count, 0};
-    parts_ = array<sfc_superquadric_part>(layout::superquadric_set(count)->items);
+  // flags: SFC_HAS_PART_DETAILS and/or SFC_HAS_MODEL_SUMMARY, for the arrays to fill as well.
+  SuperquadricSetOut(const sfc_host* h, uint32_t count, uint32_t flags = 0)
+      : OutFrame(h, SFC_FRAME_SUPERQUADRIC_SET, detail::checked(layout::superquadric_set(count, flags)).total) {
+    *header<sfc_superquadric_set>() = {count, flags};
+    const auto l = *layout::superquadric_set(count, flags);
+    parts_ = array<sfc_superquadric_part>(l.parts);
+    details_ = array<sfc_part_detail>(l.details);
+    if (flags & SFC_HAS_MODEL_SUMMARY) {
+      summary_ = array<sfc_model_summary>(l.summary).data();
+      *summary_ = {};
+      summary_->vehicle_frame.orientation[0] = 1.0;
+    }
   }
   std::span<sfc_superquadric_part> parts() { return parts_; }
+  std::span<sfc_part_detail> details() { return details_; }
+  sfc_model_summary* summary() { return summary_; }
 
  private:
   std::span<sfc_superquadric_part> parts_;
+  std::span<sfc_part_detail> details_;
+  sfc_model_summary* summary_ = nullptr;
 };
 
 class EncodedReportOut : public OutFrame {
@@ -493,7 +528,7 @@ class Host {
   MeshOut make_mesh(uint64_t vertices, uint64_t triangles, uint32_t flags = 0) {
     return {h_, vertices, triangles, flags};
   }
-  SuperquadricSetOut make_superquadric_set(uint32_t count) { return {h_, count}; }
+  SuperquadricSetOut make_superquadric_set(uint32_t count, uint32_t flags = 0) { return {h_, count, flags}; }
   EncodedReportOut make_encoded_report(std::string_view content_type, uint64_t size) {
     return {h_, content_type, size};
   }

@@ -2,7 +2,10 @@
 // (every profile with its pose and the frame id of the image it goes into; every
 // `profiles_per_image` profiles, or at the end of a pass, a range image with its per-profile
 // poses), so range-mesh and everything after it cannot tell a replay from the scanner. Organized
-// PLY scans have 3D points but no range codes: each becomes one point cloud on `points`.
+// PLY scans have 3D points but no range codes: each becomes one point cloud on `points`. A
+// play-through is one inspection and each recording (a scan's pass) one of its passes: frames
+// carry the inspection id and pass index, and a recording's last profile and image are marked
+// SFC_ENDS_PASS (the last recording's SFC_ENDS_INSPECTION).
 // Every file is read and checked in start(): a corrupt or truncated one fails the module there
 // (FatalError naming the file), before a frame is emitted.
 #include <sfc/range/input_error.hpp>
@@ -73,23 +76,32 @@ class ReplayScanner : public sfc::Module {
       emit_points(r, u.frame_id);
       return true;
     }
+    // A play-through of the recordings is one inspection, each recording one of its passes.
+    if (u.recording < last_recording_ || (u.recording == last_recording_ && u.index < last_index_) || inspection_id_ == 0)
+      inspection_id_ = inspection_id_ == 0 ? static_cast<uint64_t>(host().now_ns() / 1000000) : inspection_id_ + 1;
+    last_recording_ = u.recording;
+    last_index_ = u.index;
+    const bool ends_pass = u.index + 1 == r.image.profiles();
+    const uint32_t marks = (ends_pass ? uint32_t{SFC_ENDS_PASS} : 0u) |
+                           (ends_pass && u.recording + 1 == loaded_.recordings.size() ? uint32_t{SFC_ENDS_INSPECTION} : 0u);
     const auto codes = r.image.profile(u.index);
     auto out = host().make_range_profile(static_cast<uint32_t>(codes.size()), r.bins, r.image.no_measurement(),
                                          static_cast<uint32_t>(u.index));
     std::copy(codes.begin(), codes.end(), out.range().begin());
     if (!r.poses.empty()) out.set_pose(to_pose(r.poses[u.index]));
     out.set_frame_id(u.frame_id);
+    out.set_inspection(inspection_id_, static_cast<uint32_t>(u.recording), marks);
     host().emit(0, std::move(out));
     ++profiles_;
 
     image_codes_.insert(image_codes_.end(), codes.begin(), codes.end());
     if (!r.poses.empty()) image_poses_.push_back(to_pose(r.poses[u.index]));
-    if (u.last_in_image) flush_image(r, u.frame_id);
+    if (u.last_in_image) flush_image(r, u.frame_id, static_cast<uint32_t>(u.recording), marks);
     return true;
   }
 
  private:
-  void flush_image(const sfc::replay::Recording& r, uint64_t frame_id) {
+  void flush_image(const sfc::replay::Recording& r, uint64_t frame_id, uint32_t pass, uint32_t marks) {
     const auto width = static_cast<uint32_t>(r.image.width());
     const auto height = static_cast<uint32_t>(image_codes_.size() / width);
     const bool poses = !image_poses_.empty();
@@ -100,6 +112,7 @@ class ReplayScanner : public sfc::Module {
       out.set_pose(image_poses_.front());
     }
     out.set_frame_id(frame_id);
+    out.set_inspection(inspection_id_, pass, marks);
     host().emit(1, std::move(out));
     ++images_;
     image_codes_.clear();
@@ -131,6 +144,8 @@ class ReplayScanner : public sfc::Module {
   std::vector<uint16_t> image_codes_;
   std::vector<sfc_pose> image_poses_;
   uint64_t profiles_ = 0, images_ = 0, clouds_ = 0;
+  uint64_t inspection_id_ = 0;
+  size_t last_recording_ = 0, last_index_ = 0;
 };
 
 constexpr sfc_port outputs[] = {
@@ -140,7 +155,7 @@ constexpr sfc_port outputs[] = {
 
 }  // namespace
 
-SFC_PLUGIN(ReplayScanner, "replay-scanner", "1.0.0", "plays recorded range scans as a live scanner", SFC_KIND_SENSOR,
+SFC_PLUGIN(ReplayScanner, "replay-scanner", "1.1.0", "plays recorded range scans as a live scanner", SFC_KIND_SENSOR,
            sfc::no_ports, outputs, R"json({
   "type": "object",
   "additionalProperties": false,

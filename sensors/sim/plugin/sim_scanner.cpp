@@ -1,7 +1,10 @@
 // sim-scanner: the simulated sheet-of-light scanner as a sensor. Plays a scene's passes profile
 // by profile, at the scanner's rate or as fast as possible, emitting every profile and, every
 // `profiles_per_image` profiles, a range image with its per-profile poses (the Ranger stacks
-// 512 profiles into a 512x512 image). The scene's ground truth stays in the scene file.
+// 512 profiles into a 512x512 image). The scene's passes make one inspection: every frame
+// carries the inspection id and its pass index, a pass's last image is marked SFC_ENDS_PASS and
+// the scene's last SFC_ENDS_INSPECTION; with `loop`, each round of the scene is a new inspection.
+// The scene's ground truth stays in the scene file.
 #include <sfc/range/calibration.hpp>
 #include <sfc/sim/simulator.hpp>
 
@@ -29,7 +32,10 @@ class SimScanner : public sfc::Module {
         per_image_(c.at("profiles_per_image")),
         realtime_(c.at("realtime")),
         loop_(c.at("loop")),
-        nominal_(c.at("poses") == "nominal") {
+        nominal_(c.at("poses") == "nominal"),
+        next_inspection_(c.at("first_inspection_id").get<uint64_t>()) {
+    // Ids unique across runs unless the manifest fixes them: milliseconds since the epoch.
+    if (next_inspection_ == 0) next_inspection_ = static_cast<uint64_t>(host.now_ns() / 1000000);
     if (passes_ == 0 || passes_ > simulator_->pass_count()) passes_ = simulator_->pass_count();
     if (c.contains("calibration")) check_calibration(c.at("calibration").get<std::string>());
     restart_stream();
@@ -52,12 +58,16 @@ class SimScanner : public sfc::Module {
     const auto& pose = nominal_ ? profile_.nominal_pose : profile_.pose;
     out.set_pose(to_pose(pose));
     out.set_frame_id(image_id());
+    const bool last_of_pass = profile_.index + 1 == simulator_->profiles_per_pass();
+    const bool last_of_inspection = last_of_pass && profile_.pass + 1 == passes_;
+    const uint32_t flags = (last_of_pass ? SFC_ENDS_PASS : 0u) | (last_of_inspection ? SFC_ENDS_INSPECTION : 0u);
+    out.set_inspection(inspection_id_, static_cast<uint32_t>(profile_.pass), flags);
     host().emit(0, std::move(out));
 
     if (profile_.pass != pass_ || image_codes_.empty()) begin_image();
     image_codes_.insert(image_codes_.end(), profile_.codes.begin(), profile_.codes.end());
     image_poses_.push_back(to_pose(pose));
-    if (image_poses_.size() == per_image_) flush_image();
+    if (image_poses_.size() == per_image_ || last_of_pass) flush_image(flags);
     return true;
   }
 
@@ -73,6 +83,7 @@ class SimScanner : public sfc::Module {
     stream_ = std::make_unique<sfc::sim::ProfileStream>(*simulator_, passes_);
     pass_ = SIZE_MAX;
     ++cycle_;
+    inspection_id_ = next_inspection_++;
   }
 
   // Sleeps until the profile's acquisition time, in short steps so a stop is seen promptly.
@@ -97,7 +108,8 @@ class SimScanner : public sfc::Module {
     pass_ = profile_.pass;
   }
 
-  void flush_image() {
+  // flags: the inspection marks of the image's last profile.
+  void flush_image(uint32_t flags = 0) {
     if (image_poses_.empty()) return;
     uint32_t width = static_cast<uint32_t>(image_codes_.size() / image_poses_.size());
     auto out = host().make_range_image(width, static_cast<uint32_t>(image_poses_.size()),
@@ -107,6 +119,7 @@ class SimScanner : public sfc::Module {
     std::copy(image_poses_.begin(), image_poses_.end(), out.profile_poses().begin());
     out.set_pose(image_poses_.front());
     out.set_frame_id(++images_emitted_);
+    out.set_inspection(inspection_id_, static_cast<uint32_t>(pass_), flags);
     host().emit(1, std::move(out));
     image_codes_.clear();
     image_poses_.clear();
@@ -120,6 +133,7 @@ class SimScanner : public sfc::Module {
   sfc::sim::SimulatedProfile profile_;
   size_t pass_ = SIZE_MAX;
   uint64_t cycle_ = 0, images_emitted_ = 0;
+  uint64_t next_inspection_ = 0, inspection_id_ = 0;
   std::vector<uint16_t> image_codes_;
   std::vector<sfc_pose> image_poses_;
   std::chrono::steady_clock::time_point started_;
@@ -130,7 +144,7 @@ constexpr sfc_port outputs[] = {{"profiles", SFC_FRAME_RANGE_PROFILE, "every las
 
 }  // namespace
 
-SFC_PLUGIN(SimScanner, "sim-scanner", "1.0.0", "simulated sheet-of-light undercarriage scanner", SFC_KIND_SENSOR,
+SFC_PLUGIN(SimScanner, "sim-scanner", "1.1.0", "simulated sheet-of-light undercarriage scanner", SFC_KIND_SENSOR,
            sfc::no_ports, outputs, R"json({
   "type": "object",
   "additionalProperties": false,
@@ -143,6 +157,7 @@ SFC_PLUGIN(SimScanner, "sim-scanner", "1.0.0", "simulated sheet-of-light underca
     "profiles_per_image": {"type": "integer", "minimum": 1, "maximum": 100000, "default": 512},
     "realtime":           {"type": "boolean", "default": true, "description": "pace at the scanner's profile rate"},
     "loop":               {"type": "boolean", "default": false, "description": "start over after the last pass"},
-    "poses":              {"enum": ["true", "nominal"], "default": "true", "description": "true poses or the planned path (odometry)"}
+    "poses":              {"enum": ["true", "nominal"], "default": "true", "description": "true poses or the planned path (odometry)"},
+    "first_inspection_id": {"type": "integer", "minimum": 0, "default": 0, "description": "id of the first inspection, then +1 per round of the scene; 0 = milliseconds since the epoch at start"}
   }
 })json");

@@ -83,7 +83,7 @@ if ! grep -q " ALARM anomaly .*added part" "$work/foreign.out"; then
   echo "FAIL: the foreign object raised no anomaly alarm with an added part"; fail=1
 else
   # The alarm's location is the first (largest) added part: within 0.15 m of the object's centre.
-  read -r x y z < <(grep " ALARM anomaly" "$work/foreign.out" | sed -E 's/^[^(]*\(([-0-9.]+), ([-0-9.]+), ([-0-9.]+)\).*/\1 \2 \3/')
+  read -r x y z < <(grep " ALARM anomaly" "$work/foreign.out" | sed -E 's/^.* ALARM anomaly [^(]*\(([-0-9.]+), ([-0-9.]+), ([-0-9.]+)\).*/\1 \2 \3/')
   awk -v x="$x" -v y="$y" -v z="$z" 'BEGIN { d = sqrt((x-1.3)^2 + (y+0.25)^2 + (z-0.403)^2); printf "foreign object found %.3f m from its true centre\n", d; exit !(d < 0.15) }' ||
     { echo "FAIL: the alarm's location ($x, $y, $z) is not at the foreign object (1.3, -0.25, 0.403)"; fail=1; }
 fi

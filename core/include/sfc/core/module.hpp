@@ -147,6 +147,7 @@ class ModuleRunner {
   uint64_t latency_count_ = 0;
   std::string last_error_;
   std::string pending_error_;  // set_error() text for the current call
+  std::atomic<const sfc_frame*> current_input_{nullptr};  // the frame process() is handling
   int consecutive_failures_ = 0;
   std::mutex sleep_mutex_;
   std::condition_variable sleep_cv_;
