@@ -29,7 +29,7 @@ add_library(sfc::geometry ALIAS sfc_geometry)
 target_include_directories(sfc_geometry PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(sfc_geometry PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann)
+target_link_libraries(sfc_geometry PUBLIC Eigen3::Eigen nanoflann::nanoflann)
 target_compile_features(sfc_geometry PUBLIC cxx_std_20)
 
 install(TARGETS sfc_geometry

@@ -1,6 +1,8 @@
 #include "sfc/geometry/icp.hpp"
 
-#include "point_kd_tree.hpp"
+#include <Eigen/Eigenvalues>
+
+#include "sfc/geometry/point_kd_tree.hpp"
 #include "sfc/geometry/normals.hpp"
 
 #include <Eigen/Dense>
@@ -21,6 +23,8 @@ std::string IcpOptions::check() const {
   if (!(max_normal_angle_deg > 0 && max_normal_angle_deg <= 180))
     return "max_normal_angle_deg = " + std::to_string(max_normal_angle_deg) +
            ". Violated constraint: 0 < max_normal_angle_deg <= 180";
+  if (!(min_constraint_ratio >= 0 && min_constraint_ratio < 1))
+    return "min_constraint_ratio = " + std::to_string(min_constraint_ratio) + ". Violated constraint: 0 <= min_constraint_ratio < 1";
   if (normal_neighbours < 3) return "normal_neighbours = " + std::to_string(normal_neighbours) + ". Violated constraint: normal_neighbours >= 3";
   if (!(overlap_fraction_of_distance > 0 && overlap_fraction_of_distance <= 1))
     return "overlap_fraction_of_distance = " + std::to_string(overlap_fraction_of_distance) +
@@ -38,6 +42,56 @@ double translation_difference(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b
   return (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm();
 }
 
+namespace {
+
+struct Pair {
+  Eigen::Vector3d p, q, n;
+  double r;
+};
+
+// One linearized step solved only along the motions the pairs constrain: rotations about the
+// pairs' centroid c, scaled by their radius s so that both kinds of motion are in metres; the
+// eigen-directions of the normal equations under `ratio` of the largest eigenvalue get no update.
+// Returns (w, t) with the rotation about the origin and fills `step` (rotation about c).
+Eigen::Matrix<double, 6, 1> constrained_step(const std::vector<Pair>& pairs, double ratio, Eigen::Matrix4d& step,
+                                             int& directions) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& pr : pairs) c += pr.p;
+  c /= static_cast<double>(pairs.size());
+  double s = 0;
+  for (const auto& pr : pairs) s += (pr.p - c).squaredNorm();
+  s = std::max(std::sqrt(s / static_cast<double>(pairs.size())), 1e-9);
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const auto& pr : pairs) {
+    Eigen::Matrix<double, 6, 1> J;
+    J << (pr.p - c).cross(pr.n) / s, pr.n;
+    A += J * J.transpose();
+    b -= J * pr.r;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(A);
+  const double largest = eig.eigenvalues()(5);
+  Eigen::Matrix<double, 6, 1> scaled = Eigen::Matrix<double, 6, 1>::Zero();
+  directions = 0;
+  for (int i = 0; i < 6; ++i) {
+    const double lambda = eig.eigenvalues()(i);
+    if (!(lambda > ratio * largest) || !(lambda > 0)) continue;
+    scaled += (eig.eigenvectors().col(i).dot(b) / lambda) * eig.eigenvectors().col(i);
+    ++directions;
+  }
+  const Eigen::Vector3d w = scaled.head<3>() / s, t = scaled.tail<3>();
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  if (w.norm() > 0) R = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+  step = Eigen::Matrix4d::Identity();
+  step.topLeftCorner<3, 3>() = R;
+  step.topRightCorner<3, 1>() = c - R * c + t;
+  Eigen::Matrix<double, 6, 1> x;
+  x << w, step.topRightCorner<3, 1>();
+  return x;
+}
+
+}  // namespace
+
 IcpResult register_point_to_plane(const PointCloud& source, const PointCloud& target, const Eigen::Matrix4d& initial,
                                   const IcpOptions& options) {
   if (const std::string e = options.check(); !e.empty()) throw std::invalid_argument("register_point_to_plane: " + e);
@@ -53,7 +107,7 @@ IcpResult register_point_to_plane(const PointCloud& source, const PointCloud& ta
     estimate_point_normals(target_with_normals, options.normal_neighbours);
     tgt = &target_with_normals;
   }
-  const detail::PointKdTree tree(tgt->positions);
+  const PointKdTree tree(tgt->positions);
   const bool normal_test = source.has_normals() && options.max_normal_angle_deg < 180;
   // Scan normals may be flipped relative to each other; compare |cos|.
   const double min_abs_cos = std::cos(std::min(options.max_normal_angle_deg, 90.0) * std::numbers::pi / 180.0);
@@ -61,10 +115,6 @@ IcpResult register_point_to_plane(const PointCloud& source, const PointCloud& ta
 
   IcpResult result;
   Eigen::Matrix4d T = initial;
-  struct Pair {
-    Eigen::Vector3d p, q, n;
-    double r;
-  };
   std::vector<Pair> pairs;
   pairs.reserve(source.size());
   std::vector<double> abs_r;
@@ -114,25 +164,33 @@ IcpResult register_point_to_plane(const PointCloud& source, const PointCloud& ta
       return result;
     }
 
-    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
-    for (const auto& pr : pairs) {
-      Eigen::Matrix<double, 6, 1> J;
-      J << pr.p.cross(pr.n), pr.n;
-      A.selfadjointView<Eigen::Lower>().rankUpdate(J);
-      b -= J * pr.r;
+    Eigen::Matrix<double, 6, 1> x;
+    Eigen::Matrix4d step = Eigen::Matrix4d::Identity();
+    if (options.min_constraint_ratio > 0) {
+      x = constrained_step(pairs, options.min_constraint_ratio, step, result.constrained_directions);
+    } else {
+      Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+      Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+      for (const auto& pr : pairs) {
+        Eigen::Matrix<double, 6, 1> J;
+        J << pr.p.cross(pr.n), pr.n;
+        A.selfadjointView<Eigen::Lower>().rankUpdate(J);
+        b -= J * pr.r;
+      }
+      A = A.selfadjointView<Eigen::Lower>();
+      x = A.ldlt().solve(b);
+      if (x.allFinite()) {
+        const Eigen::Vector3d w = x.head<3>();
+        if (w.norm() > 0) step.topLeftCorner<3, 3>() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+        step.topRightCorner<3, 1>() = x.tail<3>();
+      }
     }
-    A = A.selfadjointView<Eigen::Lower>();
-    const Eigen::Matrix<double, 6, 1> x = A.ldlt().solve(b);
     if (!x.allFinite()) {
       result.message = "degenerate geometry: the point-to-plane system is singular (a plane or a cylinder slides)";
       result.transform = T;
       return result;
     }
     const Eigen::Vector3d w = x.head<3>();
-    Eigen::Matrix4d step = Eigen::Matrix4d::Identity();
-    if (w.norm() > 0) step.topLeftCorner<3, 3>() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
-    step.topRightCorner<3, 1>() = x.tail<3>();
     T = step * T;
     if (w.norm() < options.convergence_rotation && x.tail<3>().norm() < options.convergence_translation) {
       if (!robust_phase) {

@@ -1,6 +1,6 @@
 #include "sfc/geometry/mesh_cleaning.hpp"
 
-#include "point_kd_tree.hpp"
+#include "sfc/geometry/point_kd_tree.hpp"
 #include "sfc/geometry/vertex_adjacency.hpp"
 
 #include <algorithm>
@@ -86,7 +86,7 @@ std::size_t remove_outlier_vertices(TriangleMesh& mesh, int neighbours, double s
                                 std::to_string(sigmas) + ". Violated constraint: neighbours >= 1 and sigmas > 0");
   const std::size_t n = mesh.vertices.size();
   if (n <= static_cast<std::size_t>(neighbours)) return 0;
-  const detail::PointKdTree tree(mesh.vertices);
+  const PointKdTree tree(mesh.vertices);
   std::vector<double> mean_dist(n);
   std::vector<std::uint32_t> idx(neighbours + 1);
   std::vector<float> d2(neighbours + 1);

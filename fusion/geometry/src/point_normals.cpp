@@ -1,4 +1,4 @@
-#include "point_kd_tree.hpp"
+#include "sfc/geometry/point_kd_tree.hpp"
 #include "sfc/geometry/normals.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -11,7 +11,7 @@ void estimate_point_normals(PointCloud& cloud, int neighbours, const Eigen::Vect
   if (neighbours < 3)
     throw std::invalid_argument("estimate_point_normals: neighbours = " + std::to_string(neighbours) +
                                 ". Violated constraint: neighbours >= 3");
-  const detail::PointKdTree tree(cloud.positions);
+  const PointKdTree tree(cloud.positions);
   cloud.normals.assign(cloud.size(), Eigen::Vector3f::UnitZ());
   std::vector<std::uint32_t> idx(neighbours);
   std::vector<float> d2(neighbours);

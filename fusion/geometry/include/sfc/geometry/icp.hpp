@@ -34,6 +34,12 @@ struct IcpOptions {
   // A source point overlaps the target when its inlier pair is closer than this fraction of
   // max_correspondence_distance (point to point).
   double overlap_fraction_of_distance = 0.2;
+  // Degeneracy: a motion the pairs constrain less than this share of the best-constrained one
+  // (eigenvalues of the normal equations, rotations about the pairs' centroid scaled by their
+  // radius) is not solved for but left as the initial guess has it. A plane constrains nothing
+  // along itself and a pipe nothing along its axis; solving for those moves anyway, on noise.
+  // 0 solves for all six (Zhang, Kaess & Singh 2016 remap the same way).
+  double min_constraint_ratio = 0.0;
   double convergence_rotation = 1e-9;         // rad, per iteration
   double convergence_translation = 1e-9;      // units, per iteration
 
@@ -48,6 +54,7 @@ struct IcpResult {
   bool converged = false;
   std::vector<double> rms_per_iteration;
   std::string message;   // why it stopped
+  int constrained_directions = 6;  // of the six motions, those the last step solved for
 };
 
 // Throws std::invalid_argument on bad options or empty clouds.

@@ -1,5 +1,10 @@
-// A k-d tree over a vector of points (nanoflann), private to the library: ICP correspondences,
-// normal estimation and outlier statistics all need nearest neighbours.
+// A k-d tree over a vector of points (nanoflann): ICP correspondences, normal estimation, outlier
+// statistics and the vehicle model's coverage all need nearest neighbours. The points must outlive
+// the tree and stay unchanged.
+//
+//   sfc::geometry::PointKdTree tree(mesh.vertices);
+//   std::uint32_t i; float d2;
+//   if (tree.nearest(query, i, d2)) use(mesh.vertices[i], std::sqrt(d2));
 #pragma once
 
 #include <Eigen/Core>
@@ -8,7 +13,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace sfc::geometry::detail {
+namespace sfc::geometry {
 
 class PointKdTree {
  public:
@@ -36,4 +41,4 @@ class PointKdTree {
   Index index_;
 };
 
-}  // namespace sfc::geometry::detail
+}  // namespace sfc::geometry
