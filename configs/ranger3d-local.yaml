@@ -1,8 +1,11 @@
-# The simulated 3D range brick, printing to the console: no DDS needed. The DDS version of this
-# chain is ranger3d-sim.yaml.
+# The simulated 3D range brick, printing to the console: no DDS needed. The simulator scans the
+# sedan's exhaust system in its three passes (one inspection); vehicle-model registers and fuses
+# the passes into one surface and, after each pass (provisional) and at the inspection's end
+# (final), segments it once and fits one primitive per part. The DDS version is ranger3d-sim.yaml;
+# the per-image quick look is ranger3d-per-image.yaml.
 brick: ranger3d-local
 health_period: 5.0
-supervision: {watchdog: 60}   # a 512-profile image is fitted in seconds, not milliseconds
+supervision: {watchdog: 60}   # a vehicle model is built in seconds, not milliseconds
 modules:
   - name: scanner
     kind: sensor
@@ -11,23 +14,15 @@ modules:
       scene: scenes/sedan_exhaust.yaml
       calibration: calibration/sim-ranger.yaml
       realtime: false
-      passes: 1
-  - name: mesher
+      passes: 0                 # every pass of the scene: one inspection
+  - name: modeler
     kind: fusion
-    plugin: range-mesh
-    inputs: {images: scanner.images}
+    plugin: vehicle-model
+    inputs: {images: scanner.images}   # block: an inspection loses no image
     config: {calibration: calibration/sim-ranger.yaml}
-  - name: segmenter
-    kind: fusion
-    plugin: segment
-    inputs: {mesh: mesher.mesh}
-  - name: fitter
-    kind: fusion
-    plugin: superquadric-fit
-    inputs: {parts: segmenter.parts}
   - name: console
     kind: comms
     plugin: console
     inputs:
-      frames: fitter.superquadrics
+      frames: modeler.superquadrics
       health: {from: brick.health, policy: drop-oldest, capacity: 4}

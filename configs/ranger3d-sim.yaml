@@ -1,12 +1,14 @@
 # The simulated 3D range brick, and the embedded default of `sfc-brick run`: the simulator scans
-# the sedan's exhaust system at the scanner's real rate, pass after pass; fusion meshes each
-# 512-profile range image, segments it into parts and fits one superquadric per part; the uplink
-# publishes each scan's report over DDS to the operator's and the archive's partitions, through a
-# disk spool, with the brick's health. Watch it from another terminal:
+# the sedan's exhaust system at the scanner's real rate, its three passes making one inspection,
+# round after round. vehicle-model registers and fuses the passes into one surface and, after each
+# pass (a provisional report) and at the inspection's end (the final one), segments the whole
+# vehicle once and fits one primitive per part; the uplink publishes each report over DDS to the
+# operator's and the archive's partitions, through a disk spool, with the brick's health. Watch it
+# from another terminal:
 #   sfc listen --config configs/dds/loopback.xml
 brick: ranger3d-sim
 health_period: 5.0
-supervision: {watchdog: 60}   # a 512-profile image is fitted in seconds, not milliseconds
+supervision: {watchdog: 60}   # a vehicle model is built in seconds, not milliseconds
 modules:
   - name: scanner
     kind: sensor
@@ -15,28 +17,20 @@ modules:
       scene: scenes/sedan_exhaust.yaml
       calibration: calibration/sim-ranger.yaml
       realtime: true
-      passes: 0                 # every pass of the scene...
-      loop: true                # ...over and over, until the brick is stopped
-  - name: mesher
+      passes: 0                 # every pass of the scene: one inspection...
+      loop: true                # ...then the next, until the brick is stopped
+  - name: modeler
     kind: fusion
-    plugin: range-mesh
-    inputs:                   # a live scanner does not wait: fusion takes the newest image it can
-      images: {from: scanner.images, policy: drop-oldest, capacity: 1}
+    plugin: vehicle-model
+    inputs:
+      images: {from: scanner.images, capacity: 8}   # block: an inspection loses no image
     config: {calibration: calibration/sim-ranger.yaml}
-  - name: segmenter
-    kind: fusion
-    plugin: segment
-    inputs: {mesh: {from: mesher.mesh, capacity: 1}}   # short queues: a stop drains in a few scans
-  - name: fitter
-    kind: fusion
-    plugin: superquadric-fit
-    inputs: {parts: {from: segmenter.parts, capacity: 1}}
   - name: uplink
     kind: comms
     plugin: dds-publisher
     inputs:
-      reports: fitter.superquadrics
-      parts: segmenter.parts              # for the points no part explains
+      reports: modeler.superquadrics
+      parts: modeler.model                # for the points no part explains
       health: {from: brick.health, policy: drop-oldest, capacity: 4}
     config:
       domain: 0

@@ -1,1 +1,1 @@
-sfc_add_present_subdirectories(superquadric geometry compress radiation anomaly plugins)
+sfc_add_present_subdirectories(superquadric geometry vehicle compress radiation anomaly plugins)

@@ -2,54 +2,25 @@
 // (the frame's per-profile poses, or the calibration file's constant motion), triangulates the
 // organized grid rejecting depth jumps and grazing triangles, and adds vertex normals.
 #include <sfc/geometry/organized_meshing.hpp>
-#include <sfc/range/calibration.hpp>
-#include <sfc/range/organized_points.hpp>
 
-#include "sfc/plugin.hpp"
+#include "range_frames.hpp"
 
 namespace {
-
-Eigen::Isometry3d to_isometry(const sfc_pose& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(p.orientation[0], p.orientation[1], p.orientation[2], p.orientation[3])
-                   .normalized()
-                   .toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p.position[0], p.position[1], p.position[2]);
-  return t;
-}
 
 class RangeMesh : public sfc::Module {
  public:
   RangeMesh(sfc::Host& host, const nlohmann::json& c)
       : Module(host),
-        calibration_(sfc::range::load_calibration_file(c.at("calibration").get<std::string>())),
+        gridder_(sfc::range::load_calibration_file(c.at("calibration").get<std::string>())),
         mesher_(options(c)) {}
 
   // Every buffer (the image, its points, the mesher's) lives on between frames: the brick sends
   // images of one size, so after the first nothing is allocated but the output frame, which the
-  // mesh is written into directly.
+  // mesh is written into directly. The grid stays valid until write() has read it.
   void process(uint32_t, const sfc::Frame& in) override {
-    auto view = in.range_image();
-    if (image_.width() != view.width() || image_.profiles() != view.height() ||
-        image_.no_measurement() != view.no_measurement())
-      image_ = sfc::range::RangeImage(view.width(), view.height(), view.no_measurement());
-    std::copy(view.range().begin(), view.range().end(), image_.codes().begin());
-    sfc::range::ProfilePoses poses;
-    if (!view.profile_poses().empty()) {
-      std::vector<Eigen::Isometry3d> per_profile;
-      per_profile.reserve(view.profile_poses().size());
-      for (const auto& p : view.profile_poses()) per_profile.push_back(to_isometry(p));
-      poses = sfc::range::ProfilePoses::per_profile(std::move(per_profile));
-    } else {
-      auto motion = calibration_.motion.value_or(sfc::range::ConstantMotion{});
-      poses = sfc::range::ProfilePoses::constant_speed(to_isometry(in.pose()), motion.speed, motion.profile_rate);
-    }
-    // One laser origin per profile: the grid's per-row origins.
-    sfc::range::to_points(image_, calibration_.calibration, poses, grid_.points, grid_.valid, grid_.sensor_origins);
-    grid_.width = static_cast<int>(view.width());
-    grid_.height = static_cast<int>(view.height());
+    const auto& grid = gridder_.grid(in);
     // Meshed straight into the frame, with vertex normals.
-    const auto counts = mesher_.triangulate(grid_);
+    const auto counts = mesher_.triangulate(grid);
     auto out = host().make_mesh(counts.vertices, counts.triangles, SFC_HAS_NORMALS);
     mesher_.write(out.positions(), out.normals(), out.indices());
     host().emit(0, std::move(out), in);
@@ -66,10 +37,8 @@ class RangeMesh : public sfc::Module {
     return o;
   }
 
-  sfc::range::CalibrationFile calibration_;
+  sfc::fusion::RangeGridder gridder_;
   sfc::geometry::OrganizedMesher mesher_;
-  sfc::range::RangeImage image_;
-  sfc::geometry::OrganizedGrid grid_;
 };
 
 constexpr sfc_port inputs[] = {{"images", SFC_FRAME_RANGE_IMAGE, "range images, per-profile poses if known"}};
