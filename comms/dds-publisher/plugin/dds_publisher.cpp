@@ -44,7 +44,7 @@ class DdsPublisher : public sfc::Module {
   void process(uint32_t input, const sfc::Frame& in) override {
     try {
       switch (input) {
-        case kReports: publish_report(in); break;
+        case kReports: take_report(in); break;
         case kParts: remember_parts(in); break;
         case kAlarms: uplink_->publish(sfc::uplink::build_alarm(origin(in), in.alarm().raw())); break;
         case kHealth: uplink_->publish(sfc::uplink::build_health(origin(in), modules(in))); break;
@@ -66,6 +66,7 @@ class DdsPublisher : public sfc::Module {
 
   void stop() override {
     if (!uplink_) return;
+    flush_pending();
     uplink_->flush(options_.ack_timeout);
     const auto s = uplink_->status();
     host().info("uplink closed: " + std::to_string(s.written) + " samples written, " + std::to_string(s.replayed) +
@@ -81,22 +82,44 @@ class DdsPublisher : public sfc::Module {
   }
   static std::span<const sfc_module_health> modules(const sfc::Frame& f) { return f.health().modules(); }
 
+  // A report waits for the labeled mesh it was fitted to (same frame id) when one is expected: the
+  // parts input has delivered meshes before, or the set describes a whole model (vehicle-model
+  // emits its mesh beside it). The two come on different inputs, which the host serves in turn,
+  // so the set may be taken first. It goes out without unexplained points once a later mesh or
+  // report shows its mesh is not coming, or at stop.
+  void take_report(const sfc::Frame& in) {
+    flush_pending();
+    if (find_mesh(in.frame_id()) || (recent_parts_.empty() && !in.superquadric_set().summary())) {
+      publish_report(in);
+      return;
+    }
+    pending_ = in;
+  }
+
+  void flush_pending() {
+    if (!pending_) return;
+    publish_report(pending_);
+    pending_ = {};
+  }
+
+  const sfc::Frame* find_mesh(uint64_t frame_id) const {
+    for (const auto& m : recent_parts_)
+      if (m.frame_id() == frame_id) return &m;
+    return nullptr;
+  }
+
   void publish_report(const sfc::Frame& in) {
     auto parts = in.superquadric_set().parts();
     sfc::uplink::UnexplainedPoints unexplained;
-    bool mesh_found = false;
     // The labeled mesh the parts were fitted to, when it is wired: its vertices no part took.
-    for (const auto& mesh_frame : recent_parts_) {
-      if (mesh_frame.frame_id() != in.frame_id()) continue;
-      auto mesh = mesh_frame.mesh();
+    if (const sfc::Frame* mesh_frame = find_mesh(in.frame_id())) {
+      auto mesh = mesh_frame->mesh();
       unexplained = sfc::uplink::unexplained_points(mesh.positions(), mesh.vertex_labels(), parts,
                                                     options_.max_unexplained_points, options_.position_bits);
-      mesh_found = true;
-      break;
-    }
-    if (!mesh_found && !recent_parts_.empty())
+    } else if (!recent_parts_.empty() || in.superquadric_set().summary()) {
       host().warn("no segmented mesh of scan " + std::to_string(in.frame_id()) + " among the last " +
                   std::to_string(recent_parts_.size()) + " on input 'parts': the report carries no unexplained points");
+    }
     auto report = sfc::uplink::build_report(origin(in), parts, {options_.vehicle_id, options_.speed_m_per_s},
                                             std::move(unexplained));
     const auto seq = uplink_->publish(std::move(report));
@@ -108,6 +131,7 @@ class DdsPublisher : public sfc::Module {
     recent_parts_.push_back(in);
     // Fitting lags segmentation by a frame or two at most; a few meshes cover it.
     while (recent_parts_.size() > 4) recent_parts_.pop_front();
+    if (pending_ && (pending_.frame_id() == in.frame_id() || in.frame_id() > pending_.frame_id())) flush_pending();
   }
 
   void publish_geometry(const sfc::Frame& in) {
@@ -123,6 +147,7 @@ class DdsPublisher : public sfc::Module {
   sfc::uplink::UplinkOptions options_;
   std::unique_ptr<sfc::uplink::Uplink> uplink_;
   std::deque<sfc::Frame> recent_parts_;
+  sfc::Frame pending_;  // a report waiting for its mesh
 };
 
 constexpr sfc_port inputs[] = {
