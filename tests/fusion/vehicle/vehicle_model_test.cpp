@@ -118,3 +118,36 @@ TEST(InspectionModel, RegistrationRemovesAPassesOdometryError) {
 }
 
 }  // namespace
+
+namespace {
+
+// The sedan's three passes, one inspection, through the brick's path (true poses, default
+// options), scored on the exact seen surface: the targets per part and for the model.
+TEST(VehicleModel, AThreePassSedanInspectionMatchesTheGroundTruth) {
+  const auto truth = simulate_inspection(sfc::sim::load_scene(kScenes / "sedan_exhaust.yaml"), 11);
+  sfc::vehicle::InspectionModel inspection;
+  for (const auto& im : truth.images) inspection.add_image(im.grid, im.pass);
+  ASSERT_EQ(inspection.passes(), 3u);
+  const auto model = sfc::vehicle::build_vehicle_model(inspection.extract(), inspection.travel_direction());
+  const auto score = sfc::vehicle::testing::score(model, truth);
+  ASSERT_GE(score.parts.size(), 6u) << "every part with 1 % of the seen surface is scored";
+  int detected = 0;
+  for (const auto& p : score.parts) {
+    EXPECT_LE(p.median_distance, 0.002) << p.name << ": median distance of its seen surface to its model";
+    detected += p.correctly_detected;
+  }
+  EXPECT_GE(detected, static_cast<int>(score.parts.size()) - 1) << score.hoover.summary();
+  EXPECT_GE(score.explained_share, 0.97) << "seen surface within 5 mm of a part";
+  EXPECT_TRUE(model.frame.floor_found);
+  // The sheets are planar patches, and the report is a tiny fraction of the surface it describes.
+  const auto floor = std::find_if(score.parts.begin(), score.parts.end(), [](const auto& p) { return p.name == "floor_pan"; });
+  ASSERT_NE(floor, score.parts.end());
+  EXPECT_EQ(floor->primitive, sfc::vehicle::Primitive::kPlanarPatch);
+  for (const auto& part : model.parts) {
+    EXPECT_LE(part.residual.mean, 0.005) << "part " << part.label;
+    EXPECT_LT(std::abs(part.parameters.taper_x), 0.95) << "no taper at its bound";
+    EXPECT_LT(std::abs(part.parameters.taper_y), 0.95) << "no taper at its bound";
+  }
+}
+
+}  // namespace
