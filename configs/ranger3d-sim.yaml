@@ -2,7 +2,9 @@
 # the sedan's exhaust system at the scanner's real rate, its three passes making one inspection,
 # round after round. vehicle-model registers and fuses the passes into one surface and, after each
 # pass (a provisional report) and at the inspection's end (the final one), segments the whole
-# vehicle once and fits one primitive per part; the uplink publishes each report over DDS to the
+# vehicle once and fits one primitive per part; threat-check compares each final model with the
+# vehicle's reference (recorded from its first inspection, which its INFO alarm says) and raises
+# an ALARM for anything added under it; the uplink publishes each report and alarm over DDS to the
 # operator's and the archive's partitions, through a disk spool, with the brick's health. Watch it
 # from another terminal:
 #   sfc listen --config configs/dds/loopback.xml
@@ -25,12 +27,18 @@ modules:
     inputs:
       images: {from: scanner.images, capacity: 8}   # block: an inspection loses no image
     config: {calibration: calibration/sim-ranger.yaml}
+  - name: threat
+    kind: fusion
+    plugin: threat-check
+    inputs: {model: modeler.model}
+    config: {vehicle_id: sim-sedan}     # references in the brick's state directory
   - name: uplink
     kind: comms
     plugin: dds-publisher
     inputs:
       reports: modeler.superquadrics
       parts: modeler.model                # for the points no part explains
+      alarms: threat.alarms
       health: {from: brick.health, policy: drop-oldest, capacity: 4}
     config:
       domain: 0
@@ -38,4 +46,5 @@ modules:
       vehicle_id: sim-sedan
       routes:
         reports: {partitions: [operator, archive], history: 32}
+        alarms: {partitions: [operator, archive], history: 64}
         health: {partitions: [operator], history: 1}

@@ -1,1 +1,1 @@
-sfc_add_present_subdirectories(superquadric geometry vehicle compress radiation anomaly plugins)
+sfc_add_present_subdirectories(superquadric geometry vehicle threat compress radiation anomaly plugins)

@@ -22,6 +22,7 @@ add_library(sfc_geometry
   src/ply_reader.cpp
   src/point_io.cpp
   src/point_normals.cpp
+  src/point_sampling.cpp
   src/text_points_reader.cpp
   src/writers.cpp
 )

@@ -1,5 +1,7 @@
 #include "sfc/uplink/uplink_options.hpp"
 
+#include "sfc/plugin.hpp"
+
 #include <cstdlib>
 #include <stdexcept>
 
@@ -23,17 +25,12 @@ std::chrono::milliseconds seconds(const nlohmann::json& config, const char* key,
 }  // namespace
 
 std::filesystem::path default_spool_directory(const std::string& brick_id) {
-  if (const char* state = std::getenv("STATE_DIRECTORY"); state && *state) {
-    // systemd may list several directories separated by ':'; the first is the unit's own.
-    std::string first(state);
-    return std::filesystem::path(first.substr(0, first.find(':'))) / "spool";
+  try {
+    return default_state_directory(brick_id, "spool");
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("no spool directory: set the dds-publisher config 'spool.directory', or HOME, "
+                             "XDG_STATE_HOME or STATE_DIRECTORY");
   }
-  if (const char* xdg = std::getenv("XDG_STATE_HOME"); xdg && *xdg)
-    return std::filesystem::path(xdg) / "sfc" / brick_id / "spool";
-  if (const char* home = std::getenv("HOME"); home && *home)
-    return std::filesystem::path(home) / ".local" / "state" / "sfc" / brick_id / "spool";
-  throw std::runtime_error("no spool directory: set the dds-publisher config 'spool.directory', or HOME, "
-                           "XDG_STATE_HOME or STATE_DIRECTORY");
 }
 
 UplinkOptions UplinkOptions::from_json(const nlohmann::json& config, const std::string& brick_id) {

@@ -2,8 +2,7 @@
 
 #include <sfc/geometry/mesh_cleaning.hpp>
 #include <sfc/geometry/normals.hpp>
-
-#include <Eigen/Eigenvalues>
+#include <sfc/geometry/point_sampling.hpp>
 
 #include <algorithm>
 #include <set>
@@ -58,37 +57,6 @@ struct InspectionModel::Impl {
     geometry::estimate_point_normals(cloud, kNormalNeighbours, sensor);
     return cloud;
   }
-
-  // Normal-space sampling (Rusinkiewicz & Levoy 2001): as many points from each bucket of normal
-  // directions as it can give. An undercarriage is mostly floor pan, whose point-to-plane pairs
-  // say nothing about sliding along it; taken uniformly, they would let ICP slide the pipes.
-  static geometry::PointCloud normal_space_sample(const geometry::PointCloud& cloud, std::size_t target) {
-    constexpr int kBins = 4;  // per cube face coordinate: 6 * 16 buckets
-    std::vector<std::vector<std::uint32_t>> buckets(6 * kBins * kBins);
-    for (std::uint32_t i = 0; i < cloud.size(); ++i) {
-      const Eigen::Vector3f& n = cloud.normals[i];
-      int axis;
-      n.cwiseAbs().maxCoeff(&axis);
-      const int face = 2 * axis + (n[axis] < 0 ? 1 : 0);
-      const float a = n[(axis + 1) % 3] / std::abs(n[axis]), b = n[(axis + 2) % 3] / std::abs(n[axis]);
-      auto bin = [](float c) { return std::clamp(static_cast<int>((c + 1.f) * 0.5f * kBins), 0, kBins - 1); };
-      buckets[static_cast<std::size_t>((face * kBins + bin(a)) * kBins + bin(b))].push_back(i);
-    }
-    geometry::PointCloud out;
-    for (std::size_t round = 0; out.size() < target; ++round) {
-      bool any = false;
-      for (const auto& bucket : buckets) {
-        if (round >= bucket.size()) continue;
-        any = true;
-        // Spread each bucket's picks over its points (a fixed stride, so runs are repeatable).
-        const std::size_t k = (round * 7919u) % bucket.size();
-        out.positions.push_back(cloud.positions[bucket[k]]);
-        out.normals.push_back(cloud.normals[bucket[k]]);
-      }
-      if (!any) break;
-    }
-    return out;
-  }
 };
 
 InspectionModel::InspectionModel(const InspectionOptions& options) {
@@ -118,7 +86,7 @@ ImageRegistration InspectionModel::add_image(const geometry::OrganizedGrid& grid
   ImageRegistration result;
   result.pass = pass;
   const geometry::PointCloud cloud = m.sample(grid);
-  const geometry::PointCloud source = Impl::normal_space_sample(cloud, kRegistrationPoints);
+  const geometry::PointCloud source = geometry::normal_space_sample(cloud, kRegistrationPoints);
   if (m.options.register_passes && !m.anchor.empty() && source.size() >= 50) {
     const auto icp = geometry::register_point_to_plane(source, m.anchor, Eigen::Matrix4d::Identity(), m.options.icp);
     if (icp.converged && icp.overlap >= m.options.min_registration_overlap) {

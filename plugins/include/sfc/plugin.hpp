@@ -24,7 +24,9 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <span>
@@ -43,6 +45,22 @@ class FatalError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// Where a module keeps what must outlive its process (a spool, vehicle references) when its
+// manifest does not say: systemd's StateDirectory when the unit has one ($STATE_DIRECTORY, the
+// first of its ':'-separated list), else $XDG_STATE_HOME/sfc/<brick>, else
+// ~/.local/state/sfc/<brick>; then `name`. Throws std::runtime_error when none of them is set.
+inline std::filesystem::path default_state_directory(std::string_view brick_id, std::string_view name) {
+  if (const char* state = std::getenv("STATE_DIRECTORY"); state && *state) {
+    const std::string first(state);
+    return std::filesystem::path(first.substr(0, first.find(':'))) / name;
+  }
+  if (const char* xdg = std::getenv("XDG_STATE_HOME"); xdg && *xdg)
+    return std::filesystem::path(xdg) / "sfc" / brick_id / name;
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return std::filesystem::path(home) / ".local" / "state" / "sfc" / brick_id / name;
+  throw std::runtime_error("no state directory for '" + std::string(name) + "': set HOME, XDG_STATE_HOME or STATE_DIRECTORY");
+}
 
 namespace detail {
 inline void copy_string(char* dst, size_t capacity, std::string_view src) {

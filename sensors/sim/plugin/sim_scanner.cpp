@@ -3,7 +3,8 @@
 // `profiles_per_image` profiles, a range image with its per-profile poses (the Ranger stacks
 // 512 profiles into a 512x512 image). The scene's passes make one inspection: every frame
 // carries the inspection id and its pass index, a pass's last image is marked SFC_ENDS_PASS and
-// the scene's last SFC_ENDS_INSPECTION; with `loop`, each round of the scene is a new inspection.
+// the scene's last SFC_ENDS_INSPECTION; with `loop`, each round of the scene is a new inspection,
+// with the next seed's noise.
 // The scene's ground truth stays in the scene file.
 #include <sfc/range/calibration.hpp>
 #include <sfc/sim/simulator.hpp>
@@ -80,6 +81,13 @@ class SimScanner : public sfc::Module {
   }
 
   void restart_stream() {
+    // Each round is another inspection of the same vehicle: the same scene, fresh noise.
+    if (cycle_ > 0) {
+      sfc::sim::Scene scene = simulator_->scene();
+      const uint64_t seed = simulator_->seed() + 1;
+      stream_.reset();
+      simulator_ = std::make_unique<sfc::sim::Simulator>(std::move(scene), seed);
+    }
     stream_ = std::make_unique<sfc::sim::ProfileStream>(*simulator_, passes_);
     pass_ = SIZE_MAX;
     ++cycle_;
@@ -152,7 +160,7 @@ SFC_PLUGIN(SimScanner, "sim-scanner", "1.1.0", "simulated sheet-of-light underca
   "properties": {
     "scene":              {"type": "string", "format": "path", "description": "scene YAML (configs/scenes)"},
     "calibration":        {"type": "string", "format": "path", "description": "if set, checked against the scene's scanner"},
-    "seed":               {"type": "integer", "minimum": 0, "default": 1},
+    "seed":               {"type": "integer", "minimum": 0, "default": 1, "description": "noise of the first round; each later round (loop) takes the next"},
     "passes":             {"type": "integer", "minimum": 0, "default": 1, "description": "0 = every pass in the scene"},
     "profiles_per_image": {"type": "integer", "minimum": 1, "maximum": 100000, "default": 512},
     "realtime":           {"type": "boolean", "default": true, "description": "pace at the scanner's profile rate"},

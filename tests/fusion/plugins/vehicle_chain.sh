@@ -3,11 +3,13 @@
 # passes, one inspection) -> vehicle-model -> console. Expects a provisional model after each of
 # the first two passes and one final model, every module free of errors, and the final model to
 # describe the vehicle: at least five parts, a planar patch among them (the floor pan), coverage
-# reported, and no part whose mean residual exceeds 5 mm.
+# reported, and no part whose mean residual exceeds 5 mm; the threat check records the vehicle's
+# reference in the brick's state directory.
 set -euo pipefail
 brick=$1 manifest=$2
-out=$(mktemp) err=$(mktemp)
-trap 'rm -f "$out" "$err"' EXIT
+out=$(mktemp) err=$(mktemp) state=$(mktemp -d)
+trap 'rm -rf "$out" "$err" "$state"' EXIT
+export XDG_STATE_HOME=$state   # the threat check records the sedan's reference there
 "$brick" run "$manifest" > "$out" 2> "$err" || { echo "FAIL: sfc-brick exited $?"; cat "$err"; exit 1; }
 provisional=$(grep -c "modeler.superquadrics #.*(provisional)" "$out" || true)
 final=$(grep -c "modeler.superquadrics #.*(final)" "$out" || true)
@@ -23,5 +25,7 @@ awk -v w="$worst" 'BEGIN { exit !(w <= 0.005) }' || { echo "FAIL: a part's mean 
 if grep "module summary" "$err" | grep -qv "errors=0 restarts=0"; then
   echo "FAIL: a module reported errors"; grep "module summary" "$err"; exit 1
 fi
+grep -q "INFO threat .*reference of sim-sedan recorded" "$out" || { echo "FAIL: the threat check recorded no reference"; exit 1; }
+[ -s "$state/sfc/ranger3d-local/references/sim-sedan/surface.ply" ] || { echo "FAIL: no reference in the brick's state directory"; exit 1; }
 grep -q "every sensor reached end of stream; brick drained" "$err" || { echo "FAIL: the brick did not drain at end of stream"; exit 1; }
 echo "PASS: 3 passes became 2 provisional models and 1 final model of $parts parts (worst mean residual $worst m)"
