@@ -6,7 +6,6 @@
 // size. A vehicle without a reference gets one recorded from its first inspection (`record:
 // first`, the default, which the INFO frame says), or a WARNING (`record: never`: a checkpoint
 // whose references are curated). Provisional models are not checked: only a whole inspection is.
-#include <sfc/geometry/point_sampling.hpp>
 #include <sfc/threat/check.hpp>
 #include <sfc/threat/reference_store.hpp>
 
@@ -34,7 +33,7 @@ class ThreatCheck : public sfc::Module {
 
   void process(uint32_t, const sfc::Frame& in) override {
     if (in.inspection_flags() & SFC_PROVISIONAL) return;
-    const auto surface = sfc::geometry::voxel_sample(sfc::fusion::to_mesh(in.mesh()).to_point_cloud(), spacing_);
+    const auto surface = sfc::threat::sample_underside(sfc::fusion::to_mesh(in.mesh()), spacing_);
     std::optional<sfc::threat::Reference> reference;
     try {
       reference = store_.load(vehicle_id_);

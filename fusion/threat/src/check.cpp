@@ -93,6 +93,10 @@ std::string CheckResult::summary() const {
   return s;
 }
 
+geometry::PointCloud sample_underside(const geometry::TriangleMesh& model, double spacing) {
+  return geometry::voxel_sample(model.to_point_cloud(), spacing);
+}
+
 CheckResult check_underside(const geometry::PointCloud& reference, const geometry::PointCloud& inspection,
                             const CheckOptions& o) {
   if (auto why = o.check(); !why.empty()) throw std::invalid_argument("CheckOptions: " + why);

@@ -30,12 +30,6 @@
 
 namespace {
 
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
-
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -97,17 +91,13 @@ int main(int argc, char** argv) {
     int passes = 0;
     for (int k = 0; k < inspections; ++k) {
       const auto truth = sfc::vehicle::testing::simulate_inspection(scene, first_seed + static_cast<std::uint64_t>(k), nominal);
-      sfc::vehicle::InspectionModel model(inspection_options);
-      const double t0 = thread_cpu_ms();
-      for (const auto& im : truth.images) model.add_image(im.grid, im.pass);
-      const double t1 = thread_cpu_ms();
-      auto vehicle = sfc::vehicle::build_vehicle_model(model.extract(), model.travel_direction(), model_options);
-      const double t2 = thread_cpu_ms();
-      passes = static_cast<int>(model.passes());
-      per_pass_ms.push_back((t1 - t0) / std::max(passes, 1));
-      final_ms.push_back(t2 - t1);
-      rms_mm.push_back(model.registration_rms() * 1e3);
-      images += model.images(), registered += model.images_registered();
+      const auto built = sfc::vehicle::testing::build_model(truth, inspection_options, model_options);
+      const auto& vehicle = built.model;
+      passes = static_cast<int>(built.passes);
+      per_pass_ms.push_back(built.fuse_cpu_ms / std::max(passes, 1));
+      final_ms.push_back(built.model_cpu_ms);
+      rms_mm.push_back(built.registration_rms * 1e3);
+      images += built.images, registered += built.images_registered;
       const auto s = sfc::vehicle::testing::score(vehicle, truth);
       if (!out_dir.empty()) {
         std::filesystem::create_directories(out_dir);

@@ -24,9 +24,11 @@
 #include <sfc/range/organized_points.hpp>
 #include <sfc/sim/simulator.hpp>
 #include <sfc/superquadric/model.hpp>
+#include <sfc/vehicle/inspection_model.hpp>
 #include <sfc/vehicle/vehicle_model.hpp>
 
 #include <algorithm>
+#include <ctime>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -92,6 +94,38 @@ inline SimulatedInspection simulate_inspection(const sim::Scene& scene, std::uin
     }
   }
   return out;
+}
+
+// The brick's path over a simulated inspection: every image registered and fused, then the model.
+struct BuiltModel {
+  VehicleModel model;
+  std::size_t passes = 0, images = 0, images_registered = 0;
+  double registration_rms = 0;
+  double fuse_cpu_ms = 0;   // registration and integration, all images
+  double model_cpu_ms = 0;  // extraction, vehicle frame, segmentation, fitting
+};
+
+inline double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+inline BuiltModel build_model(const SimulatedInspection& inspection, const InspectionOptions& inspection_options = {},
+                              const VehicleModelOptions& model_options = {}) {
+  BuiltModel b;
+  InspectionModel fused(inspection_options);
+  const double t0 = thread_cpu_ms();
+  for (const auto& im : inspection.images) fused.add_image(im.grid, im.pass);
+  const double t1 = thread_cpu_ms();
+  b.model = build_vehicle_model(fused.extract(), fused.travel_direction(), model_options);
+  b.model_cpu_ms = thread_cpu_ms() - t1;
+  b.fuse_cpu_ms = t1 - t0;
+  b.passes = fused.passes();
+  b.images = fused.images();
+  b.images_registered = fused.images_registered();
+  b.registration_rms = fused.registration_rms();
+  return b;
 }
 
 struct PartScore {

@@ -22,6 +22,7 @@
 
 #include <sfc/geometry/icp.hpp>
 #include <sfc/geometry/point_cloud.hpp>
+#include <sfc/geometry/triangle_mesh.hpp>
 
 #include <Eigen/Core>
 
@@ -75,6 +76,10 @@ struct CheckResult {
   std::size_t common_cells = 0, reference_only_cells = 0, inspection_only_cells = 0;
   std::string summary() const;  // one line for the operator, under 256 characters
 };
+
+// A vehicle model's surface as the check compares and stores it: one point per `spacing` cell,
+// with its normal.
+geometry::PointCloud sample_underside(const geometry::TriangleMesh& model, double spacing = 0.005);
 
 // Both surfaces in their vehicle frames, with normals (the reference's are the ICP target's).
 // Throws std::invalid_argument on bad options or a surface without normals.
