@@ -21,6 +21,10 @@ ResidualStatistics residual_statistics(const Parameters& params, std::span<const
   return detail::statistics_of_residuals(std::move(d));
 }
 
+ResidualStatistics distance_statistics(std::vector<double> distances) {
+  return detail::statistics_of_residuals(std::move(distances));
+}
+
 ResidualStatistics detail::statistics_of_residuals(std::vector<double> d) {
   ResidualStatistics s;
   s.count = d.size();

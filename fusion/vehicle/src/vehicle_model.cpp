@@ -4,6 +4,7 @@
 
 #include <sfc/geometry/point_kd_tree.hpp>
 #include <sfc/superquadric/mesh.hpp>
+#include <sfc/superquadric/statistics.hpp>
 
 #include <Eigen/Eigenvalues>
 
@@ -13,7 +14,7 @@
 #include <map>
 #include <numbers>
 #include <stdexcept>
-#include <unordered_map>
+#include <optional>
 
 namespace sfc::vehicle {
 namespace {
@@ -39,25 +40,6 @@ struct PartPoints {
   std::vector<std::size_t> vertices;
   double area = 0;
 };
-
-superquadric::ResidualStatistics statistics_of(std::vector<double> d) {
-  superquadric::ResidualStatistics s;
-  s.count = d.size();
-  if (d.empty()) return s;
-  double sum = 0, ss = 0;
-  for (double x : d) sum += x, ss += x * x;
-  s.mean = sum / static_cast<double>(d.size());
-  s.rms = std::sqrt(ss / static_cast<double>(d.size()));
-  auto at = [&](double q) {
-    auto it = d.begin() + static_cast<long>(q * static_cast<double>(d.size() - 1));
-    std::nth_element(d.begin(), it, d.end());
-    return *it;
-  };
-  s.median = at(0.5);
-  s.p95 = at(0.95);
-  s.max = *std::max_element(d.begin(), d.end());
-  return s;
-}
 
 // The plane through the part, if nearly all of its area lies close to it: a sheet.
 std::optional<VehiclePart> planar_patch(const PartPoints& part, const std::vector<double>& areas,
@@ -106,7 +88,7 @@ std::optional<VehiclePart> planar_patch(const PartPoints& part, const std::vecto
   r.col(2) = n;
   q.set_rotation_matrix(r);
   q.translation = c + 0.5 * (u0 + u1) * u + 0.5 * (v0 + v1) * v + half * n;
-  out.residual = statistics_of(distances);
+  out.residual = superquadric::distance_statistics(distances);
   out.inlier_fraction =
       static_cast<double>(std::count_if(distances.begin(), distances.end(), [&](double d) { return d <= o.explained_tolerance; })) /
       static_cast<double>(distances.size());
@@ -161,10 +143,9 @@ VehiclePart fitted_superquadric(const PartPoints& part, const VehicleModelOption
   out.undeformed_mean = plain.residual.mean;
   out.prior_mask = kDeformationBits;
   if (o.fit.deformation == superquadric::Deformation::kNone) return out;
-  // Model selection: bending alone, tapering alone, then both (as far as the options allow), each
-  // from the undeformed fit; the best that leaves no taper at its bound must cut the mean
-  // residual by deformation_gain to be kept. Bending alone explains a bent pipe that a free fit
-  // would bend and taper to the bound at once.
+  // Model selection: bending alone, tapering alone, then both (as far as the options allow); the
+  // best that leaves no taper at its bound must cut the mean residual by deformation_gain to be
+  // kept. Bending alone explains a bent pipe that a free fit would bend and taper to the bound.
   using superquadric::Deformation;
   const Deformation allowed = o.fit.deformation;
   std::vector<Deformation> tries;

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -19,5 +20,8 @@ struct ResidualStatistics {
 };
 
 ResidualStatistics residual_statistics(const Parameters& params, std::span<const Eigen::Vector3d> points);
+
+/// The same statistics of distances measured some other way (their absolute values are taken).
+ResidualStatistics distance_statistics(std::vector<double> distances);
 
 }  // namespace sfc::superquadric
