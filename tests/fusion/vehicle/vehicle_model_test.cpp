@@ -143,6 +143,10 @@ TEST(VehicleModel, AThreePassSedanInspectionMatchesTheGroundTruth) {
   const auto floor = std::find_if(score.parts.begin(), score.parts.end(), [](const auto& p) { return p.name == "floor_pan"; });
   ASSERT_NE(floor, score.parts.end());
   EXPECT_EQ(floor->primitive, sfc::vehicle::Primitive::kPlanarPatch);
+  // The seed's data reduction (its §3): 4 parts x 15 parameters = 60 numbers for a 125 K-vertex
+  // mesh's 375 K vertex floats, 6250 to 1. The same count here, before quantization.
+  const double reduction = 3.0 * static_cast<double>(model.mesh.vertex_count()) / (15.0 * static_cast<double>(model.parts.size()));
+  EXPECT_GT(reduction, 375000.0 / 60.0) << model.mesh.vertex_count() << " vertices, " << model.parts.size() << " parts";
   for (const auto& part : model.parts) {
     EXPECT_LE(part.residual.mean, 0.005) << "part " << part.label;
     EXPECT_LT(std::abs(part.parameters.taper_x), 0.95) << "no taper at its bound";
