@@ -1,1 +1,1 @@
-sfc_add_present_subdirectories(sfc fit mesh scan listen)
+sfc_add_present_subdirectories(sfc fit mesh scan listen reference)

@@ -6,9 +6,10 @@
 #   2. the clean sedan again, other noise (seed 3): clean (INFO), nothing added or missing;
 #   3. the sedan with a package strapped under its floor pan (seed 2): an ALARM whose location is
 #      within 5 cm of the package's true centre (1.30, -0.25, 0.403).
-# Then `record: never` without a reference is a WARNING naming the directory.
+# Between them, `sfc reference` lists, shows, diffs and merges the recorded reference; then
+# `record: never` without a reference is a WARNING naming the directory.
 set -euo pipefail
-brick=$1 scenes=$2 calibration=$3
+brick=$1 scenes=$2 calibration=$3 reference_tool=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 run() {  # name scene seed record
@@ -45,6 +46,14 @@ run record sedan_exhaust.yaml 1 first
 grep -q "INFO threat .*reference of sedan-1 recorded" "$work/record.out" || { echo "FAIL: no reference recorded"; exit 1; }
 [ -s "$work/references/sedan-1/surface.ply" ] && [ -s "$work/references/sedan-1/reference.json" ] ||
   { echo "FAIL: the reference files are missing"; ls -R "$work/references"; exit 1; }
+# The same references by hand: listed, shown, the reference against itself clean, merged with itself.
+[ "$("$reference_tool" list "$work/references")" = "sedan-1" ] || { echo "FAIL: sfc reference list"; exit 1; }
+"$reference_tool" show "$work/references" sedan-1 | grep -q "sedan-1: from inspection .* points, extent" || { echo "FAIL: sfc reference show"; exit 1; }
+"$reference_tool" diff "$work/references" sedan-1 "$work/references/sedan-1/surface.ply" | grep -q "^info sedan-1: clean" ||
+  { echo "FAIL: sfc reference diff of the reference against itself is not clean"; exit 1; }
+cp "$work/references/sedan-1/surface.ply" "$work/copy.ply"
+"$reference_tool" merge "$work/references" sedan-2 "$work/copy.ply" "$work/copy.ply" | grep -q "merged from 2 models" || { echo "FAIL: sfc reference merge"; exit 1; }
+{ "$reference_tool" show "$work/references" nobody 2>&1 || true; } | grep -q "no reference of nobody" || { echo "FAIL: show of an unknown vehicle"; exit 1; }
 run clean sedan_exhaust.yaml 3 first
 grep -q "INFO threat .*sedan-1: clean" "$work/clean.out" || { echo "FAIL: the clean sedan was not found clean"; exit 1; }
 run foreign sedan_with_foreign_object.yaml 2 first
