@@ -28,9 +28,11 @@ trajectory:
 parts:
   - id: 1
     name: floor_pan
+    class: sheet
     plane: {center: [1.1, 0.0, 0.48], normal: [0, 0, -1], axis: [1, 0, 0], size: [2.6, 1.7]}
   - id: 2
     name: fuel_tank
+    class: tank
     superquadric:
       size: [0.09, 0.38, 0.26]
       epsilon1: 0.25
@@ -39,6 +41,7 @@ parts:
       translation: [0.7, 0.0, 0.38]
   - id: 3
     name: axle_beam
+    class: axle
     superquadric:
       size: [0.045, 0.045, 0.68]
       epsilon1: 0.2
@@ -47,6 +50,7 @@ parts:
       translation: [1.5, 0.0, 0.3]
   - id: 4
     name: differential
+    class: differential
     superquadric:
       size: [0.11, 0.1, 0.1]
       epsilon1: 0.7
@@ -54,6 +58,7 @@ parts:
       translation: [1.5, 0.05, 0.3]
   - id: 5
     name: left_shock_absorber
+    class: suspension
     superquadric:
       size: [0.03, 0.03, 0.08]
       epsilon1: 0.3
@@ -61,6 +66,7 @@ parts:
       translation: [1.6, 0.55, 0.4]
   - id: 6
     name: right_shock_absorber
+    class: suspension
     superquadric:
       size: [0.03, 0.03, 0.08]
       epsilon1: 0.3
@@ -68,6 +74,7 @@ parts:
       translation: [1.6, -0.55, 0.4]
   - id: 7
     name: left_trailing_arm
+    class: suspension
     superquadric:
       size: [0.03, 0.05, 0.3]
       epsilon1: 0.3
@@ -78,6 +85,7 @@ parts:
       taper_y: 0.3
   - id: 8
     name: right_trailing_arm
+    class: suspension
     superquadric:
       size: [0.03, 0.05, 0.3]
       epsilon1: 0.3

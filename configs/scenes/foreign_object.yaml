@@ -27,9 +27,11 @@ trajectory:
 parts:
   - id: 1
     name: floor_pan
+    class: sheet
     plane: {center: [1.0, 0.0, 0.45], normal: [0, 0, -1], axis: [1, 0, 0], size: [2.4, 1.6]}
   - id: 2
     name: exhaust_pipe
+    class: pipe
     superquadric:
       size: [0.025, 0.025, 0.9]
       epsilon1: 0.2
@@ -38,6 +40,7 @@ parts:
       translation: [1.0, 0.22, 0.38]
   - id: 3
     name: cross_member
+    class: rail
     superquadric:
       size: [0.03, 0.04, 0.7]
       epsilon1: 0.2
@@ -46,6 +49,7 @@ parts:
       translation: [1.5, 0.0, 0.415]
   - id: 4
     name: foreign_object
+    class: foreign_object
     superquadric:
       size: [0.045, 0.07, 0.1]
       epsilon1: 0.3

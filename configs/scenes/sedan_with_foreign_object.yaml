@@ -34,9 +34,11 @@ trajectory:
 parts:
   - id: 1
     name: floor_pan
+    class: sheet
     plane: {center: [1.4, 0.0, 0.45], normal: [0, 0, -1], axis: [1, 0, 0], size: [3.4, 1.6]}
   - id: 2
     name: front_pipe
+    class: bent_pipe
     superquadric:
       size: [0.025, 0.025, 0.3]
       epsilon1: 0.2
@@ -47,6 +49,7 @@ parts:
       bend_angle_deg: 90
   - id: 3
     name: catalytic_converter
+    class: can
     superquadric:
       size: [0.07, 0.1, 0.16]
       epsilon1: 0.3
@@ -55,10 +58,12 @@ parts:
       translation: [0.98, 0.2, 0.37]
   - id: 4
     name: heat_shield
+    class: sheet
     plane: {center: [0.98, 0.2, 0.435], normal: [0, 0, -1], axis: [1, 0, 0], size: [0.5, 0.32]}
     specular: 0.08
   - id: 5
     name: mid_pipe
+    class: pipe
     superquadric:
       size: [0.025, 0.025, 0.4]
       epsilon1: 0.2
@@ -67,6 +72,7 @@ parts:
       translation: [1.55, 0.2, 0.38]
   - id: 6
     name: muffler
+    class: muffler
     superquadric:
       size: [0.11, 0.2, 0.26]
       epsilon1: 0.4
@@ -77,6 +83,7 @@ parts:
     specular: 0.02
   - id: 7
     name: tail_pipe
+    class: bent_pipe
     superquadric:
       size: [0.02, 0.02, 0.22]
       epsilon1: 0.2
@@ -88,6 +95,7 @@ parts:
     specular: 0.1
   - id: 8
     name: foreign_object
+    class: foreign_object
     superquadric:
       size: [0.045, 0.07, 0.1]
       epsilon1: 0.3

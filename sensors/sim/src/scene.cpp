@@ -5,11 +5,33 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <set>
 
 namespace sfc::sim {
+
+namespace {
+constexpr std::array<const char*, 14> kPartClassNames = {
+    "unknown", "sheet", "pipe", "bent_pipe", "can", "muffler", "tank", "box",
+    "rail", "axle", "differential", "suspension", "wheel", "foreign_object"};
+}  // namespace
+
+const char* to_string(PartClass part_class) { return kPartClassNames.at(static_cast<std::size_t>(part_class)); }
+
+std::optional<PartClass> part_class_from_string(std::string_view name) {
+  for (std::size_t i = 0; i < kPartClassNames.size(); ++i)
+    if (name == kPartClassNames[i]) return static_cast<PartClass>(i);
+  return std::nullopt;
+}
+
+const std::vector<std::string>& part_class_names() {
+  static const std::vector<std::string> names(kPartClassNames.begin(), kPartClassNames.end());
+  return names;
+}
+
 namespace {
 
 using range::Bounds;
@@ -58,7 +80,7 @@ Plane parse_plane(const YamlReader& doc, const YAML::Node& node) {
 Part parse_part(const YamlReader& doc, const YAML::Node& node, std::size_t index) {
   const std::string where = "parts[" + std::to_string(index) + "]";
   doc.expect_map(node, where);
-  doc.expect_keys(node, {"id", "name", "superquadric", "plane", "specular"});
+  doc.expect_keys(node, {"id", "name", "class", "superquadric", "plane", "specular"});
   Part part;
   part.id = static_cast<std::uint16_t>(doc.integer(node, "id", std::nullopt, {1, 65535}));
   part.name = doc.text(node, "name", "part-" + std::to_string(part.id));
@@ -74,6 +96,20 @@ Part parse_part(const YamlReader& doc, const YAML::Node& node, std::size_t index
     part.plane = parse_plane(doc, node["plane"]);
   }
   part.specular = doc.number(node, "specular", 0.0, {0, 1});
+  if (node["class"].IsDefined()) {
+    const std::string name = doc.text(node, "class", std::nullopt);
+    const auto parsed = part_class_from_string(name);
+    if (!parsed) {
+      std::string valid;
+      for (const std::string& n : part_class_names()) valid += (valid.empty() ? "" : ", ") + n;
+      const std::string near = range::nearest_name(name, part_class_names());
+      doc.fail(node["class"], "class = " + name + " is not a part class." +
+                                  (near.empty() ? "" : " Did you mean '" + near + "'?") + " Valid classes: " + valid);
+    }
+    part.part_class = *parsed;
+  } else {
+    part.part_class = part.kind == Part::Kind::plane ? PartClass::sheet : PartClass::unknown;
+  }
   return part;
 }
 
@@ -131,8 +167,10 @@ Trajectory parse_trajectory(const YamlReader& doc, const YAML::Node& node) {
     for (std::size_t i = 0; i < passes.size(); ++i) {
       const YAML::Node p = passes[i];
       doc.expect_map(p, "passes[" + std::to_string(i) + "]");
-      doc.expect_keys(p, {"lateral_offset", "heading_deg"});
-      t.passes.push_back({doc.number(p, "lateral_offset", 0.0, {-1e3, 1e3}), doc.number(p, "heading_deg", 0.0, {-90, 90})});
+      doc.expect_keys(p, {"lateral_offset", "heading_deg", "speed"});
+      PassPlan plan{doc.number(p, "lateral_offset", 0.0, {-1e3, 1e3}), doc.number(p, "heading_deg", 0.0, {-90, 90}), {}};
+      if (p["speed"].IsDefined()) plan.speed = doc.number(p, "speed", std::nullopt, {1e-4, 100});
+      t.passes.push_back(plan);
     }
   }
   if (const YAML::Node bumps = node["bumps"]; bumps.IsDefined()) {
@@ -153,10 +191,60 @@ Trajectory parse_trajectory(const YamlReader& doc, const YAML::Node& node) {
   return t;
 }
 
+std::vector<std::string> string_list(const YamlReader& doc, const YAML::Node& map, const std::string& key) {
+  std::vector<std::string> out;
+  const YAML::Node node = map[key];
+  if (!node.IsDefined()) return out;
+  doc.expect_sequence(node, key);
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    if (!node[i].IsScalar()) doc.fail(node[i], key + "[" + std::to_string(i) + "] must be a string");
+    out.push_back(node[i].Scalar());
+  }
+  return out;
+}
+
+std::optional<GeneratedRecord> parse_generated(const YamlReader& doc, const YAML::Node& node) {
+  if (!node.IsDefined()) return std::nullopt;
+  doc.expect_map(node, "generated");
+  doc.expect_keys(node, {"vehicle", "seed", "parking", "removed", "foreign_object"});
+  GeneratedRecord g;
+  g.vehicle = doc.text(node, "vehicle", std::nullopt);
+  if (const YAML::Node seed = node["seed"]; seed.IsDefined()) {
+    // Every 64-bit seed, which a double (YamlReader::integer) cannot hold exactly.
+    const std::string text = seed.IsScalar() ? seed.Scalar() : std::string();
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), g.seed);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size())
+      doc.fail(seed, "seed = " + (text.empty() ? std::string("a non-scalar") : text) +
+                         ". Violated constraint: seed is an integer in [0, 2^64)");
+  }
+  if (const YAML::Node parking = node["parking"]; parking.IsDefined()) {
+    doc.expect_map(parking, "parking");
+    doc.expect_keys(parking, {"offset", "yaw_deg", "about"});
+    const auto offset = doc.numbers(parking, "offset", 2, std::vector<double>{0, 0}, {-1e3, 1e3});
+    g.parking_offset = {offset[0], offset[1]};
+    g.parking_yaw_deg = doc.number(parking, "yaw_deg", 0.0, {-180, 180});
+    const auto about = doc.numbers(parking, "about", 2, std::vector<double>{0, 0}, {-1e4, 1e4});
+    g.parking_about = {about[0], about[1]};
+  }
+  g.removed = string_list(doc, node, "removed");
+  if (const YAML::Node object = node["foreign_object"]; object.IsDefined()) {
+    doc.expect_map(object, "foreign_object");
+    doc.expect_keys(object, {"id", "shape", "size_class", "zone", "volume_l"});
+    GeneratedRecord::ForeignObject o;
+    o.id = static_cast<std::uint16_t>(doc.integer(object, "id", std::nullopt, {1, 65535}));
+    o.shape = doc.text(object, "shape", std::nullopt);
+    o.size_class = doc.text(object, "size_class", std::nullopt);
+    o.zone = doc.text(object, "zone", std::nullopt);
+    o.volume_l = doc.number(object, "volume_l", std::nullopt, {0, 1e6});
+    g.foreign_object = o;
+  }
+  return g;
+}
+
 Scene parse(const YamlReader& doc) {
   const YAML::Node& root = doc.root();
   doc.expect_map(root, "a scene file");
-  doc.expect_keys(root, {"scene", "scanner", "noise", "trajectory", "parts"});
+  doc.expect_keys(root, {"scene", "scanner", "noise", "trajectory", "parts", "generated"});
   Scene scene;
   scene.name = doc.text(root, "scene", std::nullopt);
   scene.scanner = parse_scanner(doc, root["scanner"]);
@@ -171,6 +259,11 @@ Scene parse(const YamlReader& doc) {
       doc.fail(parts[i]["id"], "id = " + std::to_string(part.id) + " is used by an earlier part. Violated constraint: part ids are unique");
     scene.parts.push_back(std::move(part));
   }
+  scene.generated = parse_generated(doc, root["generated"]);
+  if (scene.generated && scene.generated->foreign_object && !ids.count(scene.generated->foreign_object->id))
+    doc.fail(root["generated"]["foreign_object"]["id"],
+             "id = " + std::to_string(scene.generated->foreign_object->id) +
+                 " names no part. Violated constraint: generated.foreign_object.id is the id of a part");
   return scene;
 }
 
@@ -214,9 +307,12 @@ std::string to_yaml(const Scene& scene) {
   out << YAML::Key << "heading_deg" << YAML::Value << t.heading_deg;
   out << YAML::Key << "length" << YAML::Value << t.length;
   out << YAML::Key << "passes" << YAML::Value << YAML::BeginSeq;
-  for (const PassPlan& p : t.passes)
+  for (const PassPlan& p : t.passes) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "lateral_offset" << YAML::Value << p.lateral_offset
-        << YAML::Key << "heading_deg" << YAML::Value << p.heading_deg << YAML::EndMap;
+        << YAML::Key << "heading_deg" << YAML::Value << p.heading_deg;
+    if (p.speed) out << YAML::Key << "speed" << YAML::Value << *p.speed;
+    out << YAML::EndMap;
+  }
   out << YAML::EndSeq;
   if (!t.bumps.empty()) {
     out << YAML::Key << "bumps" << YAML::Value << YAML::BeginSeq;
@@ -232,6 +328,7 @@ std::string to_yaml(const Scene& scene) {
     out << YAML::BeginMap;
     out << YAML::Key << "id" << YAML::Value << part.id;
     out << YAML::Key << "name" << YAML::Value << part.name;
+    out << YAML::Key << "class" << YAML::Value << to_string(part.part_class);
     if (part.kind == Part::Kind::superquadric) {
       const superquadric::Parameters& p = part.superquadric;
       out << YAML::Key << "superquadric" << YAML::Value << YAML::BeginMap;
@@ -257,7 +354,31 @@ std::string to_yaml(const Scene& scene) {
     out << YAML::Key << "specular" << YAML::Value << part.specular;
     out << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndSeq;
+  if (const auto& g = scene.generated) {
+    out << YAML::Key << "generated" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "vehicle" << YAML::Value << g->vehicle;
+    out << YAML::Key << "seed" << YAML::Value << g->seed;
+    out << YAML::Key << "parking" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "offset" << YAML::Value << YAML::Flow << YAML::BeginSeq << g->parking_offset.x()
+        << g->parking_offset.y() << YAML::EndSeq;
+    out << YAML::Key << "yaw_deg" << YAML::Value << g->parking_yaw_deg;
+    out << YAML::Key << "about" << YAML::Value << YAML::Flow << YAML::BeginSeq << g->parking_about.x()
+        << g->parking_about.y() << YAML::EndSeq << YAML::EndMap;
+    if (!g->removed.empty()) {
+      out << YAML::Key << "removed" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const std::string& name : g->removed) out << name;
+      out << YAML::EndSeq;
+    }
+    if (const auto& o = g->foreign_object) {
+      out << YAML::Key << "foreign_object" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "id" << YAML::Value << o->id << YAML::Key << "shape" << YAML::Value << o->shape;
+      out << YAML::Key << "size_class" << YAML::Value << o->size_class << YAML::Key << "zone" << YAML::Value
+          << o->zone << YAML::Key << "volume_l" << YAML::Value << o->volume_l << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
   return std::string("# SFC scene file (docs/simulator.md)\n") + out.c_str() + "\n";
 }
 

@@ -119,7 +119,7 @@ range::ScanPass Simulator::simulate_pass(std::size_t pass) const {
   out.name = name;
   out.lateral_offset = scene_.trajectory.passes[pass].lateral_offset;
   out.heading_deg = scene_.trajectory.heading_deg + scene_.trajectory.passes[pass].heading_deg;
-  const std::size_t profiles = profiles_per_pass();
+  const std::size_t profiles = profiles_in_pass(pass);
   const auto columns = static_cast<std::size_t>(scene_.scanner.columns);
   out.range = range::RangeImage(columns, profiles, kNoMeasurement);
   out.part_ids.resize(columns * profiles);
@@ -156,7 +156,7 @@ ProfileStream::ProfileStream(const Simulator& simulator, std::size_t passes)
 bool ProfileStream::next(SimulatedProfile& out) {
   if (pass_ >= passes_) return false;
   simulator_.simulate_profile(pass_, index_, out);
-  if (++index_ == simulator_.profiles_per_pass()) {
+  if (++index_ == simulator_.profiles_in_pass(pass_)) {
     index_ = 0;
     ++pass_;
   }

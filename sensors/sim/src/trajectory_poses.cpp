@@ -1,13 +1,18 @@
 #include "sfc/sim/trajectory_poses.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace sfc::sim {
 
 TrajectoryPoses::TrajectoryPoses(const Trajectory& trajectory, double profile_rate)
-    : trajectory_(trajectory), step_(trajectory.speed / profile_rate),
-      profiles_(static_cast<std::size_t>(std::floor(trajectory.length / (trajectory.speed / profile_rate))) + 1) {}
+    : trajectory_(trajectory), profile_rate_(profile_rate) {
+  for (std::size_t k = 0; k < trajectory_.passes.size(); ++k) {
+    profiles_.push_back(static_cast<std::size_t>(std::floor(trajectory_.length / (speed(k) / profile_rate_))) + 1);
+    max_profiles_ = std::max(max_profiles_, profiles_.back());
+  }
+}
 
 Eigen::Isometry3d TrajectoryPoses::pose(std::size_t pass, std::size_t profile) const {
   return make_pose(pass, profile, true);
@@ -24,7 +29,7 @@ Eigen::Isometry3d TrajectoryPoses::make_pose(std::size_t pass, std::size_t profi
   const double base_heading = trajectory_.heading_deg * kDeg;
   const Eigen::Vector3d forward(std::cos(heading), std::sin(heading), 0);
   const Eigen::Vector3d left_of_base(-std::sin(base_heading), std::cos(base_heading), 0);
-  const double s = step_ * static_cast<double>(profile);
+  const double s = speed(pass) / profile_rate_ * static_cast<double>(profile);
   double height = trajectory_.sensor_height, pitch = 0, roll = 0;
   if (with_bumps) {
     for (const Bump& b : trajectory_.bumps) {

@@ -48,5 +48,23 @@ TEST(TrajectoryPoses, BumpsAddHeightPitchAndRollOnlyOverTheirLength) {
   EXPECT_TRUE(poses.pose(0, 700).isApprox(poses.nominal_pose(0, 700), 1e-15));
 }
 
+TEST(TrajectoryPoses, APassWithItsOwnSpeedDrivesTheSameLengthInMoreOrFewerProfiles) {
+  Trajectory t;
+  t.speed = 0.5;
+  t.length = 1.0;
+  t.passes = {PassPlan{0, 0}, PassPlan{0, 0, 0.25}, PassPlan{0, 0, 0.7}};
+  const TrajectoryPoses poses(t, 500);
+  EXPECT_EQ(poses.profiles_in_pass(0), 1001u);
+  EXPECT_EQ(poses.profiles_in_pass(1), 2001u);  // half the speed: 0.5 mm per profile
+  EXPECT_EQ(poses.profiles_in_pass(2), 715u);   // floor(1 / 0.0014) + 1
+  EXPECT_EQ(poses.profiles_per_pass(), 2001u);
+  EXPECT_DOUBLE_EQ(poses.speed(1), 0.25);
+  EXPECT_DOUBLE_EQ(poses.speed(0), 0.5);
+  // Profile i of a pass is at i * speed / rate along it.
+  EXPECT_NEAR(poses.nominal_pose(1, 1000).translation().x(), 0.5, 1e-12);
+  EXPECT_NEAR(poses.nominal_pose(2, 500).translation().x(), 0.7, 1e-12);
+  EXPECT_NEAR(poses.nominal_pose(2, 714).translation().x(), 0.9996, 1e-12);
+}
+
 }  // namespace
 }  // namespace sfc::sim

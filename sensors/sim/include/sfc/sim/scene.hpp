@@ -1,7 +1,9 @@
 // Scene: a simulated undercarriage and how it is scanned, read from a YAML scene file.
 //
 // A scene holds the parts (superquadrics with tapering and bending, or bounded planes, each with
-// a part id), the scanner model, the noise model and the robot's trajectory (passes and bumps).
+// a part id and a part class that benchmarks group by), the scanner model, the noise model and the
+// robot's trajectory (passes and bumps); a scene made by the scene generator also records what the
+// generator did (scene_generator.hpp).
 // Every field and its default is documented in docs/simulator.md; configs/scenes/ has examples.
 // Errors name file:line:column, what was found and what is valid, and an unknown key names the
 // nearest valid one, in the style of the brick manifest.
@@ -17,7 +19,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sfc::sim {
@@ -30,10 +34,35 @@ struct Plane {
   Eigen::Vector2d size{1, 1};       // full extents (m) along axis and normal x axis
 };
 
+// What a part is, by shape and role: the small fixed vocabulary benchmarks group results by
+// (docs/simulator.md has the table). A scene file's `class:`; absent, a plane is a sheet and a
+// superquadric is unknown.
+enum class PartClass : std::uint8_t {
+  unknown,
+  sheet,           // floor pans, heat shields, wheel-house walls: bounded planes and thin panels
+  pipe,            // straight tubes: exhaust pipes, propeller shafts
+  bent_pipe,       // bent tubes: front pipes, tail pipes, pipes arching over an axle
+  can,             // catalytic converters, resonators, particulate filters
+  muffler,         // silencers, usually tapered
+  tank,            // fuel tanks
+  box,             // oil pans, gearboxes, battery boxes
+  rail,            // frame rails, cross members, subframes
+  axle,            // axle beams and housings, twist beams, half shafts
+  differential,
+  suspension,      // control and trailing arms, leaf springs, shock absorbers
+  wheel,           // road wheels and spare wheels
+  foreign_object,  // not part of the vehicle: what the threat check must find
+};
+const char* to_string(PartClass part_class);
+std::optional<PartClass> part_class_from_string(std::string_view name);
+// Every class name, in the enum's order (for messages and listings).
+const std::vector<std::string>& part_class_names();
+
 struct Part {
   enum class Kind { superquadric, plane };
   std::uint16_t id = 1;  // >= 1; 0 means "no part" in the ground truth
   std::string name;
+  PartClass part_class = PartClass::unknown;
   Kind kind = Kind::superquadric;
   superquadric::Parameters superquadric;
   Plane plane;
@@ -73,8 +102,12 @@ struct Bump {
 };
 
 struct PassPlan {
-  double lateral_offset = 0;  // m, to the left of the travel direction
-  double heading_deg = 0;     // added to the trajectory's heading
+  PassPlan() = default;
+  PassPlan(double lateral_offset_m, double heading, std::optional<double> speed_m_s = std::nullopt)
+      : lateral_offset(lateral_offset_m), heading_deg(heading), speed(speed_m_s) {}
+  double lateral_offset = 0;    // m, to the left of the travel direction
+  double heading_deg = 0;       // added to the trajectory's heading
+  std::optional<double> speed;  // m/s; unset: the trajectory's speed
 };
 
 struct Trajectory {
@@ -87,12 +120,33 @@ struct Trajectory {
   std::vector<Bump> bumps;
 };
 
+// What the scene generator did to a vehicle's scene (informational: the simulator ignores it;
+// benchmarks read it as ground truth). Parking moved every nominal part p to
+// about + offset + Rz(yaw) (p - about), in the world's xy plane.
+struct GeneratedRecord {
+  std::string vehicle;                   // the vehicle scene's kind (sedan, suv, ...)
+  std::uint64_t seed = 0;
+  Eigen::Vector2d parking_offset{0, 0};  // m
+  double parking_yaw_deg = 0;
+  Eigen::Vector2d parking_about{0, 0};   // the vehicle's centre in the nominal scene
+  std::vector<std::string> removed;      // names of parts taken out (missing-part scenario)
+  struct ForeignObject {
+    std::uint16_t id = 0;                // the object's part id
+    std::string shape;                   // box, pipe, flat_package, ball, brick
+    std::string size_class;              // xs, s, m, l, xl
+    std::string zone;                    // floor, exhaust, rail, wheel_arch
+    double volume_l = 0;                 // litres
+  };
+  std::optional<ForeignObject> foreign_object;
+};
+
 struct Scene {
   std::string name;
   std::vector<Part> parts;
   ScannerModel scanner;
   NoiseModel noise;
   Trajectory trajectory;
+  std::optional<GeneratedRecord> generated;
 };
 
 // Throw sfc::range::InputError (file:line:column: message).

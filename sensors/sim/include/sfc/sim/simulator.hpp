@@ -52,6 +52,9 @@ class Simulator {
   const ScannerGeometry& geometry() const noexcept { return geometry_; }
   const RayCaster& caster() const noexcept { return caster_; }
   std::size_t pass_count() const noexcept { return poses_.pass_count(); }
+  // Profiles of pass k; passes differ only when the scene gives a pass its own speed.
+  std::size_t profiles_in_pass(std::size_t pass) const { return poses_.profiles_in_pass(pass); }
+  // The largest profiles_in_pass.
   std::size_t profiles_per_pass() const noexcept { return poses_.profiles_per_pass(); }
   static constexpr std::uint16_t kNoMeasurement = 0xFFFF;
 
