@@ -98,13 +98,95 @@ TEST(Scene, ToYamlRoundTripsEveryParameter) {
   EXPECT_EQ(back.scanner.baseline, scene.scanner.baseline);
 }
 
-TEST(Scene, ShippedScenesLoad) {
-  for (const char* name : {"sedan_exhaust.yaml", "axle_fuel_tank.yaml", "foreign_object.yaml"}) {
+TEST(Scene, ShippedScenesLoadAndEveryPartHasAClass) {
+  for (const char* name : {"sedan_exhaust.yaml", "axle_fuel_tank.yaml", "foreign_object.yaml",
+                           "sedan_with_foreign_object.yaml", "sedan.yaml", "suv.yaml", "pickup.yaml", "van.yaml",
+                           "small_truck.yaml"}) {
     const Scene scene = load_scene(std::filesystem::path(SFC_SCENES_DIR) / name);
     EXPECT_GE(scene.parts.size(), 4u) << name;
     EXPECT_GE(scene.trajectory.passes.size(), 2u) << name;
     EXPECT_FALSE(scene.trajectory.bumps.empty()) << name;
+    for (const Part& part : scene.parts) EXPECT_NE(part.part_class, PartClass::unknown) << name << ": " << part.name;
   }
+}
+
+TEST(Scene, PartClassIsParsedDefaultedAndWrittenBack) {
+  const Scene scene = parse_scene(R"(scene: classes
+parts:
+  - {id: 1, class: bent_pipe, superquadric: {size: [0.02, 0.02, 0.2], translation: [0, 0, 0.3]}}
+  - {id: 2, superquadric: {size: [0.1, 0.1, 0.1], translation: [0, 0, 0.4]}}
+  - {id: 3, plane: {center: [0, 0, 0.5], size: [1, 1]}}
+  - {id: 4, class: foreign_object, plane: {center: [0, 0, 0.45], size: [0.1, 0.1]}}
+)",
+                                  "classes.yaml");
+  ASSERT_EQ(scene.parts.size(), 4u);
+  EXPECT_EQ(scene.parts[0].part_class, PartClass::bent_pipe);
+  EXPECT_EQ(scene.parts[1].part_class, PartClass::unknown);  // no class: a superquadric is unknown ...
+  EXPECT_EQ(scene.parts[2].part_class, PartClass::sheet);    // ... and a plane a sheet
+  EXPECT_EQ(scene.parts[3].part_class, PartClass::foreign_object);
+  const Scene back = parse_scene(to_yaml(scene), "back.yaml");
+  for (std::size_t i = 0; i < scene.parts.size(); ++i) EXPECT_EQ(back.parts[i].part_class, scene.parts[i].part_class);
+  // Names and the enum agree both ways, for every class.
+  ASSERT_EQ(part_class_names().size(), 14u);
+  for (const std::string& name : part_class_names()) EXPECT_EQ(to_string(*part_class_from_string(name)), name);
+  EXPECT_FALSE(part_class_from_string("pipes"));
+}
+
+TEST(Scene, UnknownClassNamesTheNearestAndEveryValidClass) {
+  expect_scene_error({"scene: x\nparts:\n  - id: 1\n    class: mufler\n    plane: {center: [0, 0, 1], size: [1, 1]}\n",
+                      "class = mufler is not a part class. Did you mean 'muffler'? Valid classes: unknown, sheet, pipe, "
+                      "bent_pipe, can, muffler, tank, box, rail, axle, differential, suspension, wheel, foreign_object",
+                      4, 12});
+}
+
+TEST(Scene, PassSpeedAndTheGeneratorsRecordRoundTrip) {
+  const Scene scene = parse_scene(R"(scene: generated
+trajectory:
+  passes: [{lateral_offset: 0.1, heading_deg: 2, speed: 0.35}, {lateral_offset: -0.1}]
+parts:
+  - {id: 1, plane: {center: [0, 0, 0.5], size: [1, 1]}}
+  - {id: 9, name: foreign_ball, class: foreign_object, superquadric: {size: [0.03, 0.03, 0.03], translation: [0, 0, 0.4]}}
+generated:
+  vehicle: sedan
+  seed: 18446744073709551615
+  parking: {offset: [0.1, -0.2], yaw_deg: 7.5, about: [2.4, 0]}
+  removed: [muffler, heat_shield]
+  foreign_object: {id: 9, shape: ball, size_class: xs, zone: floor, volume_l: 0.1}
+)",
+                                  "generated.yaml");
+  ASSERT_EQ(scene.trajectory.passes.size(), 2u);
+  EXPECT_EQ(scene.trajectory.passes[0].speed, 0.35);
+  EXPECT_FALSE(scene.trajectory.passes[1].speed);
+  ASSERT_TRUE(scene.generated);
+  EXPECT_EQ(scene.generated->seed, 18446744073709551615ull);  // every 64-bit seed, exactly
+  const Scene back = parse_scene(to_yaml(scene), "back.yaml");
+  EXPECT_EQ(back.trajectory.passes[0].speed, 0.35);
+  EXPECT_FALSE(back.trajectory.passes[1].speed);
+  ASSERT_TRUE(back.generated);
+  const GeneratedRecord& g = *back.generated;
+  EXPECT_EQ(g.vehicle, "sedan");
+  EXPECT_EQ(g.seed, 18446744073709551615ull);
+  EXPECT_EQ(g.parking_offset, Eigen::Vector2d(0.1, -0.2));
+  EXPECT_EQ(g.parking_yaw_deg, 7.5);
+  EXPECT_EQ(g.parking_about, Eigen::Vector2d(2.4, 0));
+  EXPECT_EQ(g.removed, (std::vector<std::string>{"muffler", "heat_shield"}));
+  ASSERT_TRUE(g.foreign_object);
+  EXPECT_EQ(g.foreign_object->id, 9);
+  EXPECT_EQ(g.foreign_object->shape, "ball");
+  EXPECT_EQ(g.foreign_object->size_class, "xs");
+  EXPECT_EQ(g.foreign_object->zone, "floor");
+  EXPECT_EQ(g.foreign_object->volume_l, 0.1);
+  EXPECT_FALSE(parse_scene(kMinimal, "minimal.yaml").generated);
+}
+
+TEST(Scene, BadSpeedSeedOrObjectIdIsRejected) {
+  expect_scene_error({"scene: x\ntrajectory: {passes: [{speed: -1}]}\nparts: []\n",
+                      "speed = -1. Violated constraint: 0.0001 <= speed <= 100", 2, 31});
+  expect_scene_error({"scene: x\nparts: []\ngenerated: {vehicle: v, seed: -3}\n",
+                      "seed = -3. Violated constraint: seed is an integer in [0, 2^64)", 3, 31});
+  expect_scene_error({"scene: x\nparts:\n  - {id: 1, plane: {center: [0, 0, 1], size: [1, 1]}}\n"
+                      "generated: {vehicle: v, foreign_object: {id: 2, shape: box, size_class: s, zone: floor, volume_l: 0.25}}\n",
+                      "id = 2 names no part. Violated constraint: generated.foreign_object.id is the id of a part", 4, 46});
 }
 
 }  // namespace
