@@ -32,8 +32,8 @@ trajectory:
     - {lateral_offset: 0.0, heading_deg: 0}
     - {lateral_offset: 0.22, heading_deg: 1.5}
     - {lateral_offset: -0.22, heading_deg: -1.5}
-    - {lateral_offset: 0.42, heading_deg: -1}
-    - {lateral_offset: -0.42, heading_deg: 1}
+    - {lateral_offset: 0.42, heading_deg: 0.3}
+    - {lateral_offset: -0.42, heading_deg: -0.3}
   bumps:
     - {at: 1.2, length: 0.15, height: 0.01, pitch_deg: 1.5, roll_deg: 1.0}
     - {at: 3.1, length: 0.2, height: -0.012, pitch_deg: -1.5, roll_deg: -1.2}
@@ -146,7 +146,7 @@ parts:
     name: rear_twist_beam
     class: axle
     superquadric:
-      size: [0.05, 0.06, 0.6]
+      size: [0.05, 0.06, 0.57]
       epsilon1: 0.3
       epsilon2: 0.5
       rotation_deg: [90, 90, 0]
@@ -159,7 +159,7 @@ parts:
       epsilon1: 0.3
       epsilon2: 0.5
       rotation_deg: [0, 90, 0]
-      translation: [3.4, 0.63, 0.25]
+      translation: [3.4, 0.6, 0.25]
       taper_x: 0.3
       taper_y: 0.3
   - id: 16
@@ -170,7 +170,7 @@ parts:
       epsilon1: 0.3
       epsilon2: 0.5
       rotation_deg: [0, 90, 0]
-      translation: [3.4, -0.63, 0.25]
+      translation: [3.4, -0.6, 0.25]
       taper_x: 0.3
       taper_y: 0.3
   - id: 17

@@ -6,7 +6,8 @@
 # inside the rail (bent front pipe, particulate filter under its heat shield, mid pipe, tapered
 # muffler, tail pipe turned out ahead of the rear wheels); the fuel tank hung outside the left
 # rail, the battery box outside the right one; the spare wheel under the rear of the frame; the
-# wheels and the front wheel-house walls. Lowest point 0.21 m (the differential). The robot's
+# wheels (of each rear twin only the inner one: the outer one is hidden behind it from below) and
+# the front wheel-house walls. Lowest point 0.21 m (the differential). The robot's
 # sensor rides 0.05 m above the road. World frame: metres, z up, ground at z = 0, the front
 # bumper at x = 0, the length along +x, +y to the vehicle's left. Format and part classes:
 # docs/simulator.md.
@@ -301,7 +302,7 @@ parts:
       rotation_deg: [90, 90, 0]
       translation: [1.1, -0.83, 0.37]
   - id: 30
-    name: rear_left_inner_wheel
+    name: rear_left_wheel
     class: wheel
     superquadric:
       size: [0.37, 0.37, 0.1]
@@ -310,16 +311,7 @@ parts:
       rotation_deg: [90, 90, 0]
       translation: [4.1, 0.64, 0.37]
   - id: 31
-    name: rear_left_outer_wheel
-    class: wheel
-    superquadric:
-      size: [0.37, 0.37, 0.1]
-      epsilon1: 0.3
-      epsilon2: 1.0
-      rotation_deg: [90, 90, 0]
-      translation: [4.1, 0.86, 0.37]
-  - id: 32
-    name: rear_right_inner_wheel
+    name: rear_right_wheel
     class: wheel
     superquadric:
       size: [0.37, 0.37, 0.1]
@@ -327,20 +319,11 @@ parts:
       epsilon2: 1.0
       rotation_deg: [90, 90, 0]
       translation: [4.1, -0.64, 0.37]
-  - id: 33
-    name: rear_right_outer_wheel
-    class: wheel
-    superquadric:
-      size: [0.37, 0.37, 0.1]
-      epsilon1: 0.3
-      epsilon2: 1.0
-      rotation_deg: [90, 90, 0]
-      translation: [4.1, -0.86, 0.37]
-  - id: 34
+  - id: 32
     name: front_left_wheel_house
     class: sheet
     plane: {center: [1.1, 0.7, 0.62], normal: [0, -1, 0], axis: [1, 0, 0], size: [0.84, 0.34]}
-  - id: 35
+  - id: 33
     name: front_right_wheel_house
     class: sheet
     plane: {center: [1.1, -0.7, 0.62], normal: [0, 1, 0], axis: [1, 0, 0], size: [0.84, 0.34]}

@@ -2,9 +2,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 
 add_library(sfc_sim
+  src/part_geometry.cpp
   src/ray_caster.cpp
   src/scanner_geometry.cpp
   src/scene.cpp
+  src/scene_generator.cpp
   src/simulator.cpp
   src/trajectory_poses.cpp)
 add_library(sfc::sim ALIAS sfc_sim)
