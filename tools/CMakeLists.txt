@@ -1,1 +1,1 @@
-sfc_add_present_subdirectories(sfc fit mesh scan listen reference)
+sfc_add_present_subdirectories(sfc fit mesh scan scene listen reference)

@@ -1,5 +1,5 @@
 // sfc: the toolbox's front door. `sfc NAME ARGS...` runs the tool `sfc-NAME` installed beside it
-// (scan, mesh, register, integrate, clean, segment, fit, listen, ...), the way git runs its
+// (scan, scene, mesh, register, integrate, clean, segment, fit, listen, ...), the way git runs its
 // subcommands, so each tool stays a small program over its library.
 #include <unistd.h>
 
