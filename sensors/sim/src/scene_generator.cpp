@@ -26,6 +26,7 @@ constexpr std::array<const char*, 4> kZoneNames = {"floor", "exhaust", "rail", "
 enum Stream : std::uint64_t { kParking = 1, kPasses = 2, kObjectKind = 3, kPlacement = 4 };
 
 constexpr int kPlacementAttempts = 600;
+constexpr int kTriesPerObject = 100;
 // An object is fixed kTouchGap from what holds it and must keep kClearance from every part, the
 // holder included: it touches within a few tenths of a range bin, and never intersects.
 constexpr double kTouchGap = 0.004;   // m
@@ -440,8 +441,9 @@ Scene random_scene(const Scene& vehicle, std::string_view kind, std::uint64_t se
                                   "' offers no such place. Zones it has: " + (names.empty() ? "none" : join(names)));
     }
     if (zones.empty()) throw std::invalid_argument("scene '" + vehicle.name + "' offers no place for an object");
-    // What is not requested is drawn anew on every try, so an object too big for one vehicle's
-    // places gives way to one that fits (tight vehicles see somewhat fewer large objects).
+    // The spot is drawn anew on every try; what is not requested (shape, size, zone) every
+    // kTriesPerObject tries, so that every zone and size has its fair share unless it cannot
+    // take the object, which then gives way to another after a fair chance.
     const Placer placer(scene, parked, record.parking_about);
     std::array<std::vector<std::size_t>, kZoneNames.size()> anchors_of;
     for (ObjectZone z : zones) anchors_of[static_cast<std::size_t>(z)] = zone_parts(scene, z);
@@ -450,12 +452,12 @@ Scene random_scene(const Scene& vehicle, std::string_view kind, std::uint64_t se
     ObjectShape shape = ObjectShape::box;
     ObjectSize size = ObjectSize::xs;
     for (int attempt = 0; attempt < kPlacementAttempts && !placed; ++attempt) {
-      Draw kind_draw(seed, kObjectKind, static_cast<std::uint64_t>(attempt));
+      Draw kind_draw(seed, kObjectKind, static_cast<std::uint64_t>(attempt / kTriesPerObject));
       shape = request.shape.value_or(static_cast<ObjectShape>(kind_draw.index(kShapeNames.size())));
       size = request.size.value_or(static_cast<ObjectSize>(kind_draw.index(kSizeNames.size())));
       const double volume = volume_litres(size) * 1e-3;
+      zone = request.zone.value_or(zones[kind_draw.index(zones.size())]);
       Draw draw(seed, kPlacement, static_cast<std::uint64_t>(attempt));
-      zone = request.zone.value_or(zones[draw.index(zones.size())]);
       const std::vector<std::size_t>& anchors = anchors_of[static_cast<std::size_t>(zone)];
       const std::size_t anchor = anchors[draw.index(anchors.size())];
       const superquadric::Parameters shape_params = object_shape(shape, volume, draw.uniform(0, 2 * std::numbers::pi), draw);
