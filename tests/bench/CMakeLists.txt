@@ -1,1 +1,1 @@
-sfc_add_present_subdirectories(core superquadric geometry sim vehicle comms)
+sfc_add_present_subdirectories(core superquadric geometry sim vehicle threat comms)

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace sfc::threat {
@@ -39,6 +41,84 @@ std::vector<std::uint8_t> open(const std::vector<std::uint8_t>& mask, int w, int
   return m;
 }
 
+// The yaw (about the vehicle frame's z axis), x-y shift and height change that best overlay the
+// inspection's underside on the reference's, searched on a coarse grid. Each map's median height
+// is taken out first, so the search does not depend on where each frame put its floor; the cost
+// of a placement is the mean over the cells both cover of min(|height difference|, 3 cm), and a
+// placement must cover a third of the smaller map.
+Eigen::Matrix4d coarse_alignment(const std::vector<Eigen::Vector3f>& reference, const std::vector<Eigen::Vector3f>& inspection,
+                                 const CheckOptions& o) {
+  constexpr double kCap = 0.03;
+  const double cell = o.coarse_cell;
+  const int reach = static_cast<int>(std::ceil(o.max_shift / cell));
+  // One grid for every yaw: the reference's extent grown by the search's reach.
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const auto& p : reference) lo = lo.cwiseMin(p.head<2>().cast<double>()), hi = hi.cwiseMax(p.head<2>().cast<double>());
+  lo.array() -= (reach + 2) * cell, hi.array() += (reach + 2) * cell;
+  const int w = static_cast<int>((hi.x() - lo.x()) / cell) + 1, h = static_cast<int>((hi.y() - lo.y()) / cell) + 1;
+  auto lowest = [&](const std::vector<Eigen::Vector3f>& pts, const Eigen::Matrix2d& rot) {
+    std::vector<float> z(static_cast<std::size_t>(w) * h, std::numeric_limits<float>::quiet_NaN());
+    for (const auto& p : pts) {
+      const Eigen::Vector2d q = rot * p.head<2>().cast<double>();
+      const int i = static_cast<int>((q.x() - lo.x()) / cell), j = static_cast<int>((q.y() - lo.y()) / cell);
+      if (i < 0 || j < 0 || i >= w || j >= h) continue;
+      float& c = z[static_cast<std::size_t>(j) * w + i];
+      if (std::isnan(c) || p.z() < c) c = p.z();
+    }
+    std::vector<double> seen;
+    for (float v : z)
+      if (!std::isnan(v)) seen.push_back(v);
+    const double m = median(seen);
+    for (float& v : z) v = static_cast<float>(v - m);
+    return std::pair{z, seen.size()};
+  };
+  const auto [ref, ref_cells] = lowest(reference, Eigen::Matrix2d::Identity());
+  double best_cost = std::numeric_limits<double>::infinity(), best_yaw = 0;
+  int best_di = 0, best_dj = 0;
+  const int yaw_steps = static_cast<int>(std::floor(o.max_yaw_deg));
+  for (int k = -yaw_steps; k <= yaw_steps; ++k) {
+    const double yaw = k * std::numbers::pi / 180;
+    const Eigen::Matrix2d rot = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+    const auto [ins, ins_cells] = lowest(inspection, rot);
+    const double min_common = std::min(ref_cells, ins_cells) / 3.0;
+    for (int dj = -reach; dj <= reach; ++dj)
+      for (int di = -reach; di <= reach; ++di) {
+        double cost = 0;
+        std::size_t common = 0;
+        for (int j = std::max(0, dj); j < std::min(h, h + dj); ++j) {
+          const float* r = &ref[static_cast<std::size_t>(j) * w];
+          const float* s = &ins[static_cast<std::size_t>(j - dj) * w];
+          for (int i = std::max(0, di); i < std::min(w, w + di); ++i) {
+            const float a = r[i], b = s[i - di];
+            if (std::isnan(a) || std::isnan(b)) continue;
+            cost += std::min<double>(std::abs(a - b), kCap);
+            ++common;
+          }
+        }
+        if (static_cast<double>(common) < min_common) continue;
+        cost /= static_cast<double>(common);
+        if (cost < best_cost) best_cost = cost, best_yaw = yaw, best_di = di, best_dj = dj;
+      }
+  }
+  // The height change: the median difference once placed.
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  t.topLeftCorner<3, 3>() = Eigen::AngleAxisd(best_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t(0, 3) = best_di * cell;
+  t(1, 3) = best_dj * cell;
+  {
+    std::vector<Eigen::Vector3f> placed;
+    placed.reserve(inspection.size());
+    for (const auto& p : inspection) placed.push_back((t.topLeftCorner<3, 3>() * p.cast<double>() + t.topRightCorner<3, 1>()).cast<float>());
+    const auto grid = UndersideGrid::covering({reference, placed}, cell);
+    const auto a = grid.lowest(reference), b = grid.lowest(placed);
+    std::vector<double> d;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (!std::isnan(a[k]) && !std::isnan(b[k])) d.push_back(static_cast<double>(a[k]) - b[k]);
+    t(2, 3) = median(d);
+  }
+  return t;
+}
+
 }  // namespace
 
 const char* level_name(Level level) {
@@ -59,6 +139,10 @@ std::string CheckOptions::check() const {
     if (auto why = positive(name, v); !why.empty()) return why;
   if (open_cells < 0) return "open_cells = " + std::to_string(open_cells) + ". Violated constraint: open_cells >= 0";
   if (min_area_m2 < 0 || min_volume_m3 < 0) return "min_area_m2 and min_volume_m3 must be >= 0";
+  if (!(coarse_cell > 0) || !(max_shift >= 0) || !(max_yaw_deg >= 0 && max_yaw_deg <= 45))
+    return "coarse search: coarse_cell = " + std::to_string(coarse_cell) + ", max_shift = " + std::to_string(max_shift) +
+           ", max_yaw_deg = " + std::to_string(max_yaw_deg) +
+           ". Violated constraint: coarse_cell > 0, max_shift >= 0, 0 <= max_yaw_deg <= 45";
   if (registration_points < 50)
     return "registration_points = " + std::to_string(registration_points) + ". Violated constraint: registration_points >= 50";
   if (auto why = icp.check(); !why.empty()) return "icp: " + why;
@@ -104,10 +188,11 @@ CheckResult check_underside(const geometry::PointCloud& reference, const geometr
     throw std::invalid_argument("check_underside: both surfaces need normals");
   CheckResult r;
 
-  // Registration, inspection onto reference.
+  // Registration, inspection onto reference: coarse, then ICP.
   const auto source = geometry::normal_space_sample(inspection, o.registration_points);
   if (source.size() >= 50 && reference.size() >= 50) {
-    const auto icp = geometry::register_point_to_plane(source, reference, Eigen::Matrix4d::Identity(), o.icp);
+    r.coarse = coarse_alignment(reference.positions, inspection.positions, o);
+    const auto icp = geometry::register_point_to_plane(source, reference, r.coarse, o.icp);
     r.registration = icp.transform;
     r.registration_rms = icp.rms;
     r.registration_overlap = icp.overlap;

@@ -16,6 +16,8 @@ constexpr double kFacingDown = 0.9;      // cos of the largest tilt a floor vert
 constexpr double kBin = 0.005;           // m, height histogram
 constexpr double kFirstBand = 0.015;     // m, around the histogram's mode
 constexpr double kRefinedBand = 0.008;   // m, around the first plane fit
+constexpr double kLevel = 0.99;          // cos of the largest tilt the floor may have (8 degrees)
+constexpr double kElongation = 1.5;      // length over width (standard deviations) of an undercarriage
 
 struct Plane {
   Eigen::Vector3d point, normal;  // normal facing down, towards the scanner
@@ -69,30 +71,32 @@ VehicleFrame estimate_vehicle_frame(const geometry::TriangleMesh& mesh, const Ei
       plane = fit_plane(inliers, weights, down);
     }
   }
+  // Up is the floor's normal when the floor is found and level to within kLevel of the world's
+  // up (a parked vehicle sits level; a tilted "floor" is a sloped panel, not the floor).
   Eigen::Vector3d up = -plane.normal;
-  frame.floor_found = inliers.size() >= 50;
+  frame.floor_found = inliers.size() >= 50 && up.z() > kLevel;
   if (!frame.floor_found) up = Eigen::Vector3d::UnitZ();
   frame.floor_vertices = frame.floor_found ? inliers.size() : 0;
 
-  // The long axis: the floor's principal direction in its plane (all the surface when no floor).
-  const auto& axis_points = frame.floor_found ? inliers : [&] {
-    std::vector<Eigen::Vector3d> all;
-    for (const auto& v : mesh.vertices) all.push_back(v.cast<double>());
-    return all;
-  }();
+  // The long axis: the principal direction of the whole seen surface, by area, in the floor's
+  // plane. A floor seen in pieces (a tunnel, a raised rear floor) has no stable axis of its own;
+  // an undercarriage seen over its length does. When the surface is not clearly elongated, the
+  // robot's travel decides.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : axis_points) mean += p;
-  mean /= std::max<std::size_t>(axis_points.size(), 1);
+  double total = 0;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) mean += areas[v] * mesh.vertices[v].cast<double>(), total += areas[v];
+  mean /= std::max(total, 1e-12);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : axis_points) {
-    Eigen::Vector3d d = p - mean;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    Eigen::Vector3d d = mesh.vertices[v].cast<double>() - mean;
     d -= d.dot(up) * up;
-    cov += d * d.transpose();
+    cov += areas[v] * d * d.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   Eigen::Vector3d x = eig.eigenvectors().col(2);
   x = (x - x.dot(up) * up).normalized();
-  if (!x.allFinite() || x.norm() < 0.5) x = (travel - travel.dot(up) * up).normalized();
+  const bool elongated = eig.eigenvalues()(2) > kElongation * kElongation * eig.eigenvalues()(1);
+  if (!elongated || !x.allFinite()) x = (travel - travel.dot(up) * up).normalized();
   if (x.dot(travel) < 0) x = -x;
   const Eigen::Vector3d y = up.cross(x);
   Eigen::Matrix3d r;

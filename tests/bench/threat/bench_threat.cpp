@@ -9,7 +9,7 @@
 // and size class the detection rate and localisation error, the false-alarm rate, and the ROC as
 // the decision volume (the largest added finding's) varies.
 //
-//   bench_threat [--inspections 20] [--seed 1] [--remove heat_shield] [VEHICLE.yaml ...]
+//   bench_threat [--inspections 20] [--seed 1] [--remove heat_shield] [--verbose] [VEHICLE.yaml ...]
 #include "../../fusion/vehicle/vehicle_truth.hpp"
 
 #include <sfc/sim/scene_generator.hpp>
@@ -45,13 +45,15 @@ int main(int argc, char** argv) {
   int inspections = 20;
   std::uint64_t first_seed = 1;
   std::vector<std::string> remove;
+  bool verbose = false;
   std::vector<std::filesystem::path> vehicles;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--inspections") && i + 1 < argc) inspections = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) first_seed = std::stoull(argv[++i]);
     else if (!std::strcmp(argv[i], "--remove") && i + 1 < argc) remove.emplace_back(argv[++i]);
+    else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
     else if (!std::strcmp(argv[i], "--help")) {
-      std::puts("bench_threat [--inspections N] [--seed S] [--remove PART] [VEHICLE.yaml ...]");
+      std::puts("bench_threat [--inspections N] [--seed S] [--remove PART] [--verbose] [VEHICLE.yaml ...]");
       return 0;
     } else vehicles.emplace_back(argv[i]);
   }
@@ -111,6 +113,25 @@ int main(int argc, char** argv) {
         }
         o.located = o.alarm && o.error_m >= 0 && o.error_m <= 0.05;
       }
+      if (verbose) {
+        auto frame_text = [](const sfc::vehicle::VehicleFrame& f) {
+          const Eigen::Matrix3d r = f.vehicle_to_world.linear();
+          char b[160];
+          std::snprintf(b, sizeof b, "origin (%.3f, %.3f, %.3f) yaw %.2f deg", f.vehicle_to_world.translation().x(),
+                        f.vehicle_to_world.translation().y(), f.vehicle_to_world.translation().z(),
+                        std::atan2(r(1, 0), r(0, 0)) * 180 / 3.14159265);
+          return std::string(b);
+        };
+        const auto park = sfc::sim::parking_transform(*scene.generated);
+        std::fprintf(stderr, "\n  reference frame %s; inspection frame %s; parking (%.3f, %.3f) yaw %.2f deg\n",
+                     frame_text(ref_model.model.frame).c_str(), frame_text(built.model.frame).c_str(),
+                     park.translation().x(), park.translation().y(),
+                     std::atan2(park.linear()(1, 0), park.linear()(0, 0)) * 180 / 3.14159265);
+      }
+      if (verbose)
+        std::fprintf(stderr, "\n  seed %llu%s: %s (rms %.2f mm, overlap %.2f)\n", static_cast<unsigned long long>(seed),
+                     o.object ? (" object " + o.size_class).c_str() : "", result.summary().c_str(),
+                     result.registration_rms * 1e3, result.registration_overlap);
       outcomes.push_back(o);
       std::fprintf(stderr, "\r%s: inspection %d of %d", kind.c_str(), k + 1, inspections);
     }

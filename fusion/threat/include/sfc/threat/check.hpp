@@ -1,8 +1,11 @@
 // The threat check: is there something under this vehicle that was not there before?
 //
-// An inspection's underside is registered onto the vehicle's reference, robustly (the ICP's
-// outlier cut drops the very object it is looking for, and the degeneracy guard keeps the floor
-// from sliding), and the two are compared cell by cell as the scanner sees them (underside.hpp):
+// An inspection's underside is registered onto the vehicle's reference: first coarsely, by the
+// yaw, shift and height that best overlay the two undersides on a coarse grid (a search over
+// +-max_yaw_deg and +-max_shift: where the vehicle parked and how its frame was estimated may
+// differ that much), then robustly by ICP (its outlier cut drops the very object it is looking
+// for, and the degeneracy guard keeps the floor from sliding). The two are then compared cell by
+// cell as the scanner sees them (underside.hpp):
 //  * added: the inspection's surface stands lower than the reference's by more than the
 //    threshold, i.e. in space the reference saw empty (a package against the floor pan, a box
 //    beside the exhaust, whatever part it was fitted into);
@@ -39,6 +42,9 @@ struct CheckOptions {
   double min_area_m2 = 0.002;       // 20 cells of 1 cm: smaller findings are dropped
   double min_volume_m3 = 2e-5;      // 0.02 L
   std::size_t registration_points = 6000;  // normal-space sampled from the inspection
+  double coarse_cell = 0.04;        // m, the coarse search's grid
+  double max_yaw_deg = 15;          // the coarse search's range, in 1 degree steps
+  double max_shift = 0.4;           // m, in x and y
   geometry::IcpOptions icp = default_icp();
   double max_registration_rms = 0.004;     // m: worse is a registration failure (a warning)
   double min_registration_overlap = 0.3;
@@ -71,6 +77,7 @@ struct CheckResult {
   std::vector<Finding> findings;  // added first, then missing; largest volume first in each
   bool registered = false;        // false: the registration failed, and the result says so
   Eigen::Matrix4d registration = Eigen::Matrix4d::Identity();  // inspection -> reference
+  Eigen::Matrix4d coarse = Eigen::Matrix4d::Identity();        // the coarse search's, before ICP
   double registration_rms = 0, registration_overlap = 0;
   double noise_sigma = 0, threshold = 0;  // m
   std::size_t common_cells = 0, reference_only_cells = 0, inspection_only_cells = 0;
