@@ -2,6 +2,8 @@
 
 #include "sfc/range/input_error.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <bit>
 #include <cctype>
@@ -233,6 +235,46 @@ std::size_t grid_dimension(const Header& h, const std::filesystem::path& file, c
   return std::stoul(v);
 }
 
+std::optional<float> obj_info_number(const Header& h, const std::filesystem::path& file, const std::string& key) {
+  auto it = h.obj_info.find(key);
+  if (it == h.obj_info.end()) return std::nullopt;
+  char* end = nullptr;
+  const float v = std::strtof(it->second.c_str(), &end);
+  if (it->second.empty() || *end != '\0' || !std::isfinite(v))
+    throw InputError(file, 0, 0, "obj_info " + key + " is '" + it->second + "', expected a number");
+  return v;
+}
+
+// Every pixel's origin, from the first of: a camera element, Cyberware data (line of sight +z),
+// PCL's echo_rgb_offset lines, nothing (the frame's origin). See RangeGridViewpoint.
+void set_viewpoint(RangeGridScan& scan, const Header& h, const std::optional<Eigen::Vector3f>& camera,
+                   const std::filesystem::path& file) {
+  OrganizedPoints& g = scan.points;
+  auto cyberware = h.obj_info.find("is_cyberware_data");
+  const bool is_cyberware = cyberware != h.obj_info.end() && cyberware->second == "1";
+  if (camera) {
+    scan.viewpoint = RangeGridViewpoint::sensor_origin;
+    scan.sensor_origin = *camera;
+  } else if (is_cyberware) {
+    scan.viewpoint = RangeGridViewpoint::line_of_sight_z;
+    Eigen::AlignedBox3f box;
+    for (std::size_t i = 0; i < g.points.size(); ++i)
+      if (g.valid[i]) box.extend(g.points[i]);
+    // One origin far up +z over the scan's centre: every ray within 0.3 degrees of +z, and the
+    // same origin for pixels without a point (meshing asks for a cell's corner pixel's origin).
+    const Eigen::Vector3f centre = box.isEmpty() ? Eigen::Vector3f(Eigen::Vector3f::Zero()) : Eigen::Vector3f(box.center());
+    const float extent = box.isEmpty() ? 1.f : std::max(box.diagonal().norm(), 1e-6f);
+    scan.sensor_origin = centre + Eigen::Vector3f(0.f, 0.f, 100.f * extent);
+  } else {
+    const auto x = obj_info_number(h, file, "echo_rgb_offset_x"), y = obj_info_number(h, file, "echo_rgb_offset_y"),
+               z = obj_info_number(h, file, "echo_rgb_offset_z");
+    const bool offset = x && y && z;
+    scan.viewpoint = offset ? RangeGridViewpoint::sensor_origin : RangeGridViewpoint::unknown;
+    scan.sensor_origin = offset ? Eigen::Vector3f(*x, *y, *z) : Eigen::Vector3f::Zero();
+  }
+  std::fill(g.origins.begin(), g.origins.end(), scan.sensor_origin);
+}
+
 }  // namespace
 
 bool is_ply_range_grid(const std::filesystem::path& file) {
@@ -306,18 +348,30 @@ RangeGridScan read_ply_range_grid(const std::filesystem::path& file) {
   g.origins.assign(cols * rows, Eigen::Vector3f::Zero());
   g.valid.assign(cols * rows, 0);
 
+  // A PCL-style camera element's first entry gives the sensor origin (view_px, view_py, view_pz).
+  std::optional<Eigen::Vector3f> camera_origin;
   for (const Element& e : h.elements) {
     const bool is_vertex = &e == vertex, is_grid = &e == grid;
+    const bool is_camera = e.name == "camera";
+    int view[3] = {-1, -1, -1};
+    if (is_camera)
+      for (std::size_t k = 0; k < e.properties.size(); ++k)
+        for (int c = 0; c < 3; ++c)
+          if (!e.properties[k].is_list && e.properties[k].name == std::string("view_p") + static_cast<char>('x' + c))
+            view[c] = static_cast<int>(k);
+    const bool camera_has_view = is_camera && view[0] >= 0 && view[1] >= 0 && view[2] >= 0;
     if (is_vertex) vertices.reserve(e.count);
     for (std::size_t i = 0; i < e.count; ++i) {
       Eigen::Vector3f v;
+      Eigen::Vector3f viewpoint;
       for (std::size_t k = 0; k < e.properties.size(); ++k) {
         const Property& p = e.properties[k];
         if (!p.is_list) {
           const double value = reader.read(p.type, e, i);
-          if (is_vertex)
-            for (int c = 0; c < 3; ++c)
-              if (static_cast<int>(k) == xyz[c]) v[c] = static_cast<float>(value);
+          for (int c = 0; c < 3; ++c) {
+            if (is_vertex && static_cast<int>(k) == xyz[c]) v[c] = static_cast<float>(value);
+            if (camera_has_view && static_cast<int>(k) == view[c]) viewpoint[c] = static_cast<float>(value);
+          }
           continue;
         }
         const double count = reader.read(p.count_type, e, i);
@@ -339,12 +393,25 @@ RangeGridScan read_ply_range_grid(const std::filesystem::path& file) {
         }
       }
       if (is_vertex) vertices.push_back(v);
+      if (camera_has_view && i == 0) camera_origin = viewpoint;
     }
   }
   if (h.format == Format::ascii ? !reader.only_whitespace_left() : reader.remaining_bytes() != 0)
     throw InputError(file, 0, 0, "the file is longer than its header says: " + std::to_string(reader.remaining_bytes()) +
                                      " bytes follow the last element");
+  set_viewpoint(scan, h, camera_origin, file);
   return scan;
+}
+
+std::string describe(const RangeGridScan& scan) {
+  const Eigen::Vector3f& o = scan.sensor_origin;
+  const std::string at = "(" + std::to_string(o.x()) + ", " + std::to_string(o.y()) + ", " + std::to_string(o.z()) + ")";
+  switch (scan.viewpoint) {
+    case RangeGridViewpoint::sensor_origin: return "sensor origin " + at;
+    case RangeGridViewpoint::line_of_sight_z: return "line of sight +z (Cyberware data)";
+    case RangeGridViewpoint::unknown: break;
+  }
+  return "no viewpoint in the file: origin " + at;
 }
 
 }  // namespace sfc::range

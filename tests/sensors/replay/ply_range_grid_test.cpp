@@ -7,6 +7,8 @@
 #include <sfc/replay/recording.hpp>
 
 #include <bit>
+#include <cmath>
+#include <numbers>
 #include <cstring>
 
 namespace sfc::range {
@@ -62,7 +64,6 @@ void expect_grid(const RangeGridScan& scan) {
   EXPECT_EQ(scan.points.width, 3u);
   EXPECT_EQ(scan.points.height, 2u);
   EXPECT_EQ(scan.vertex_count, 4u);
-  EXPECT_EQ(scan.obj_info.at("is_cyberware_data"), "1");
   EXPECT_EQ(scan.points.valid_count(), 4u);
   for (int i = 0; i < 6; ++i) {
     const std::size_t col = i % 3, row = i / 3;
@@ -72,7 +73,20 @@ void expect_grid(const RangeGridScan& scan) {
       continue;
     }
     for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(scan.points.point(col, row)[c], kVertices[kGrid[i]][c]) << "cell " << i;
-    EXPECT_EQ(scan.points.origin(col, row), Eigen::Vector3f::Zero());
+  }
+}
+
+// Cyberware data: the rays are parallel to +z, from one origin far above the scan's centre.
+void expect_line_of_sight_z(const RangeGridScan& scan) {
+  EXPECT_EQ(scan.viewpoint, RangeGridViewpoint::line_of_sight_z);
+  const Eigen::Vector3f lo(-2.0f, -1.25f, 0.125f), hi(7.0f, 8.0f, 9.5f);
+  const Eigen::Vector3f expected = 0.5f * (lo + hi) + Eigen::Vector3f(0.f, 0.f, 100.f * (hi - lo).norm());
+  EXPECT_TRUE(scan.sensor_origin.isApprox(expected, 1e-6f)) << scan.sensor_origin.transpose();
+  for (const auto& o : scan.points.origins) EXPECT_EQ(o, scan.sensor_origin);
+  for (std::size_t i = 0; i < scan.points.points.size(); ++i) {
+    if (!scan.points.valid[i]) continue;
+    const Eigen::Vector3f ray = (scan.points.origins[i] - scan.points.points[i]).normalized();
+    EXPECT_GT(ray.z(), std::cos(0.3f * std::numbers::pi_v<float> / 180)) << "cell " << i;
   }
 }
 
@@ -84,8 +98,57 @@ TEST(PlyRangeGrid, ReadsAsciiLittleAndBigEndian) {
   for (const char* name : {"a.ply", "le.ply", "be.ply"}) {
     SCOPED_TRACE(name);
     EXPECT_TRUE(is_ply_range_grid(dir / name));
-    expect_grid(read_ply_range_grid(dir / name));
+    const RangeGridScan scan = read_ply_range_grid(dir / name);
+    expect_grid(scan);
+    EXPECT_EQ(scan.obj_info.at("is_cyberware_data"), "1");
+    expect_line_of_sight_z(scan);
   }
+}
+
+// Where the rays start, from what the file says: Cyberware data, PCL's echo_rgb_offset lines, a
+// PCL camera element, or nothing.
+TEST(PlyRangeGrid, ViewpointComesFromTheFile) {
+  const auto dir = replay::testing::scratch_dir("viewpoint");
+  const std::string cyberware = ascii_ply();
+  auto with = [&](std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  const std::string offsets =
+      "obj_info is_cyberware_data 0\nobj_info echo_rgb_offset_x 0.5\nobj_info echo_rgb_offset_y -1\nobj_info echo_rgb_offset_z 4\n";
+  replay::testing::write_text(dir / "pcl.ply", with(cyberware, "obj_info is_cyberware_data 1\n", offsets));
+  replay::testing::write_text(dir / "none.ply", with(cyberware, "obj_info is_cyberware_data 1\n", ""));
+  // PCL's writer puts a camera element (view point first) between the vertices and the grid.
+  std::string camera = with(cyberware, "element range_grid", "element camera 1\nproperty float view_px\nproperty float view_py\n"
+                                                           "property float view_pz\nproperty float x_axisx\nelement range_grid");
+  camera = with(camera, "7.000000 8.000000 9.500000 0.9\n", "7.000000 8.000000 9.500000 0.9\n1.5 2.5 -3 1\n");
+  replay::testing::write_text(dir / "camera.ply", camera);
+
+  const RangeGridScan pcl = read_ply_range_grid(dir / "pcl.ply");
+  expect_grid(pcl);
+  EXPECT_EQ(pcl.viewpoint, RangeGridViewpoint::sensor_origin);
+  EXPECT_EQ(pcl.sensor_origin, Eigen::Vector3f(0.5f, -1.f, 4.f));
+  for (const auto& o : pcl.points.origins) EXPECT_EQ(o, Eigen::Vector3f(0.5f, -1.f, 4.f));
+  EXPECT_EQ(describe(pcl), "sensor origin (0.500000, -1.000000, 4.000000)");
+
+  const RangeGridScan cam = read_ply_range_grid(dir / "camera.ply");
+  expect_grid(cam);
+  EXPECT_EQ(cam.viewpoint, RangeGridViewpoint::sensor_origin);
+  EXPECT_EQ(cam.sensor_origin, Eigen::Vector3f(1.5f, 2.5f, -3.f));
+
+  const RangeGridScan none = read_ply_range_grid(dir / "none.ply");
+  expect_grid(none);
+  EXPECT_EQ(none.viewpoint, RangeGridViewpoint::unknown);
+  for (const auto& o : none.points.origins) EXPECT_EQ(o, Eigen::Vector3f::Zero());
+  EXPECT_EQ(describe(none), "no viewpoint in the file: origin (0.000000, 0.000000, 0.000000)");
+
+  replay::testing::write_text(dir / "bad.ply", with(cyberware, "obj_info is_cyberware_data 1\n",
+                                                    "obj_info echo_rgb_offset_x 0.5\nobj_info echo_rgb_offset_y north\n"
+                                                    "obj_info echo_rgb_offset_z 4\n"));
+  const std::string e = error_of([&] { read_ply_range_grid(dir / "bad.ply"); });
+  EXPECT_NE(e.find((dir / "bad.ply").string() + ": obj_info echo_rgb_offset_y is 'north', expected a number"), std::string::npos)
+      << "got: " << e;
 }
 
 TEST(PlyRangeGrid, ErrorsNameTheFileAndTheProblem) {
@@ -149,6 +212,9 @@ TEST(PlyRangeGrid, ReadsRealStanfordScans) {
     EXPECT_GT(scan.points.valid_count(), 0u);
     EXPECT_LE(scan.points.valid_count(), scan.vertex_count);
     EXPECT_EQ(std::stoul(scan.obj_info.at("num_cols")), scan.points.width);
+    if (scan.obj_info.count("is_cyberware_data") && scan.obj_info.at("is_cyberware_data") == "1") {
+      EXPECT_EQ(scan.viewpoint, RangeGridViewpoint::line_of_sight_z);
+    }
     for (std::size_t i = 0; i < scan.points.points.size(); ++i)
       if (scan.points.valid[i]) {
         ASSERT_TRUE(scan.points.points[i].allFinite()) << "cell " << i;
