@@ -3,6 +3,10 @@
 #include "file_bytes.hpp"
 #include "pcd_reader.hpp"
 
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
 namespace sfc::geometry {
 
 OrganizedGrid read_organized_grid(const std::filesystem::path& path) {
@@ -22,6 +26,36 @@ OrganizedGrid read_organized_grid(const std::filesystem::path& path) {
     grid.valid[i] = 1;
   }
   return grid;
+}
+
+namespace {
+
+// The header's text: PCD headers are a dozen short lines, 4 KB holds any real one.
+std::string file_head(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(in ? head.size() : static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return head;
+}
+
+}  // namespace
+
+bool is_pcd_file(const std::filesystem::path& path) { return detail::looks_like_pcd(file_head(path)); }
+
+bool is_organized_pcd_file(const std::filesystem::path& path) {
+  const std::string head = file_head(path);
+  if (!detail::looks_like_pcd(head)) return false;
+  std::istringstream lines(head);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string key;
+    long long value = 0;
+    words >> key;
+    if (key == "DATA") break;
+    if (key == "HEIGHT") return static_cast<bool>(words >> value) && value > 1;
+  }
+  return false;
 }
 
 }  // namespace sfc::geometry

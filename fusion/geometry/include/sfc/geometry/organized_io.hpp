@@ -16,4 +16,9 @@ namespace sfc::geometry {
 // Throws GeometryIoError when the file is not a PCD, is unorganized (HEIGHT 1) or is corrupt.
 OrganizedGrid read_organized_grid(const std::filesystem::path& path);
 
+// From the file's first bytes only (false for anything unreadable): a PCD header, and one whose
+// HEIGHT line says more than one row, i.e. what read_organized_grid accepts if the body is sound.
+bool is_pcd_file(const std::filesystem::path& path);
+bool is_organized_pcd_file(const std::filesystem::path& path);
+
 }  // namespace sfc::geometry
