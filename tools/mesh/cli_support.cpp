@@ -5,7 +5,9 @@
 #include "sfc/geometry/point_io.hpp"
 
 #ifdef SFC_MESH_HAVE_RANGE
+#include "sfc/range/image_files.hpp"
 #include "sfc/range/organized_points.hpp"
+#include "sfc/range/ply_range_grid.hpp"
 #include "sfc/range/scan_format.hpp"
 #endif
 
@@ -21,32 +23,168 @@ namespace sfc::mesh_cli {
 
 namespace fs = std::filesystem;
 
-std::vector<NamedGrid> load_grids(const fs::path& input) {
-  if (fs::is_directory(input)) {
-#ifdef SFC_MESH_HAVE_RANGE
-    const range::Scan scan = range::read_scan(input);
-    std::vector<NamedGrid> out;
-    for (const auto& pass : scan.passes) {
-      const range::OrganizedPoints pts =
-          range::to_points(pass.range, scan.calibration.calibration, range::ProfilePoses::per_profile(pass.poses));
-      NamedGrid g{pass.name, geometry::OrganizedGrid(static_cast<int>(pts.width), static_cast<int>(pts.height)), {}};
-      g.grid.points = pts.points;
-      g.grid.valid = pts.valid;
-      g.grid.sensor_origins = pts.origins;
-      for (std::size_t i = 0; i < g.grid.size(); ++i)
-        if (!g.grid.valid[i]) g.grid.points[i] = Eigen::Vector3f::Zero();
-      if (pass.part_ids.size() == g.grid.size()) g.truth_labels.assign(pass.part_ids.begin(), pass.part_ids.end());
-      out.push_back(std::move(g));
-    }
-    if (out.empty()) throw std::runtime_error(input.string() + ": the scan has no passes");
-    return out;
-#else
-    throw std::runtime_error(input.string() + ": scan directories need sfc::range, which this build lacks; "
-                             "give an organized PCD file instead");
-#endif
+const char* to_string(RangeFormat format) {
+  switch (format) {
+    case RangeFormat::scan_directory: return "scan directory";
+    case RangeFormat::ply_range_grid: return "organized PLY (range_grid)";
+    case RangeFormat::organized_pcd: return "organized PCD";
+    case RangeFormat::range_image: return "16-bit range image";
   }
-  if (!fs::exists(input)) throw std::runtime_error(input.string() + ": no such file or directory");
-  return {NamedGrid{input.stem().string(), geometry::read_organized_grid(input), {}}};
+  return "?";
+}
+
+const char* const kAcceptedRangeFormats =
+    "accepted: a scan directory (with scan.yaml) or its scan.yaml; an organized PLY (an 'element range_grid', as "
+    "the Stanford repository's scans and PCL write them); an organized PCD (HEIGHT > 1); a 16-bit PGM (P5) or PNG "
+    "range image with --calibration FILE.yaml";
+
+namespace {
+
+std::string file_head(const fs::path& file, std::size_t bytes) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(bytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(bytes));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return head;
+}
+
+bool is_scan_index(const std::string& head) {
+  std::istringstream lines(head);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("sfc_scan:", 0) == 0) return true;
+  return false;
+}
+
+// What a file that is not a range scan looks like, for the refusal.
+std::string what_it_is(const fs::path& input) {
+  if (fs::is_directory(input)) return "a directory without scan.yaml";
+  const std::string head = file_head(input, 4096);
+  if (head.rfind("ply", 0) == 0)
+    return "a PLY without an 'element range_grid' (a mesh or a point cloud: no grid to triangulate)";
+  if (geometry::is_pcd_file(input)) return "an unorganized PCD (HEIGHT 1: no grid to triangulate)";
+  if (head.empty()) return "an empty file";
+  return "not a format the range readers know";
+}
+
+[[noreturn]] void refuse(const fs::path& input, const std::string& what) {
+  throw std::runtime_error(input.string() + ": " + what + "; " + kAcceptedRangeFormats);
+}
+
+// Invalid pixels carry NaN from the range readers; the grid's convention is "meaningless", and
+// zero keeps bounding boxes and sums of careless consumers finite.
+void zero_invalid(geometry::OrganizedGrid& grid) {
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    if (!grid.valid[i]) grid.points[i] = Eigen::Vector3f::Zero();
+}
+
+#ifdef SFC_MESH_HAVE_RANGE
+// A calibrated image or a pass: points with one laser origin per profile (the grid's per-row origins).
+geometry::OrganizedGrid grid_from_image(const range::RangeImage& image, const range::Calibration& calibration,
+                                        const range::ProfilePoses& poses) {
+  geometry::OrganizedGrid g(static_cast<int>(image.width()), static_cast<int>(image.profiles()));
+  range::to_points(image, calibration, poses, g.points, g.valid, g.sensor_origins);
+  zero_invalid(g);
+  return g;
+}
+
+NamedGrid grid_from_ply(const fs::path& input) {
+  range::RangeGridScan scan = range::read_ply_range_grid(input);
+  range::OrganizedPoints& pts = scan.points;
+  NamedGrid g{input.stem().string(), std::string(to_string(RangeFormat::ply_range_grid)) + ", " + range::describe(scan),
+              geometry::OrganizedGrid(static_cast<int>(pts.width), static_cast<int>(pts.height)), {}};
+  g.grid.points = std::move(pts.points);
+  g.grid.valid = std::move(pts.valid);
+  g.grid.sensor_origins = {scan.sensor_origin};  // the reader gives every pixel this one
+  zero_invalid(g.grid);
+  return g;
+}
+#endif
+
+}  // namespace
+
+std::optional<RangeFormat> detect_range_format(const fs::path& input) {
+  std::error_code ec;
+  if (fs::is_directory(input, ec)) {
+    if (fs::is_regular_file(input / "scan.yaml", ec)) return RangeFormat::scan_directory;
+    return std::nullopt;
+  }
+  if (!fs::is_regular_file(input, ec)) return std::nullopt;
+  const std::string head = file_head(input, 4096);
+#ifdef SFC_MESH_HAVE_RANGE
+  if (head.rfind("ply", 0) == 0) return range::is_ply_range_grid(input) ? std::optional(RangeFormat::ply_range_grid) : std::nullopt;
+#endif
+  if (geometry::is_organized_pcd_file(input)) return RangeFormat::organized_pcd;
+  if (head.rfind("P5", 0) == 0 || head.rfind("\x89PNG\r\n\x1a\n", 0) == 0) return RangeFormat::range_image;
+  if (is_scan_index(head)) return RangeFormat::scan_directory;
+  return std::nullopt;
+}
+
+std::vector<NamedGrid> load_grids(const fs::path& input, const LoadOptions& options) {
+  std::error_code ec;
+  if (!fs::exists(input, ec)) throw std::runtime_error(input.string() + ": no such file or directory");
+  const auto format = detect_range_format(input);
+  if (!format) refuse(input, what_it_is(input));
+  if (*format == RangeFormat::organized_pcd) {
+    const std::string source = std::string(to_string(*format)) + ", its VIEWPOINT as the sensor origin";
+    return {NamedGrid{input.stem().string(), source, geometry::read_organized_grid(input), {}}};
+  }
+#ifdef SFC_MESH_HAVE_RANGE
+  switch (*format) {
+    case RangeFormat::scan_directory: {
+      fs::path dir = input;
+      if (!fs::is_directory(input)) {
+        if (input.filename() != "scan.yaml")
+          refuse(input, "a scan index, but a scan directory's index must be named scan.yaml");
+        dir = input.parent_path().empty() ? fs::path(".") : input.parent_path();
+      }
+      const range::Scan scan = range::read_scan(dir);
+      std::vector<NamedGrid> out;
+      for (const auto& pass : scan.passes) {
+        NamedGrid g{pass.name, "scan directory pass, laser origin per profile",
+                    grid_from_image(pass.range, scan.calibration.calibration, range::ProfilePoses::per_profile(pass.poses)),
+                    {}};
+        if (pass.part_ids.size() == g.grid.size()) g.truth_labels.assign(pass.part_ids.begin(), pass.part_ids.end());
+        out.push_back(std::move(g));
+      }
+      if (out.empty()) throw std::runtime_error(dir.string() + ": the scan has no passes");
+      return out;
+    }
+    case RangeFormat::ply_range_grid: return {grid_from_ply(input)};
+    case RangeFormat::range_image: {
+      if (options.calibration.empty())
+        throw std::runtime_error(input.string() + ": a 16-bit range image holds range codes, which need the "
+                                 "scanner's calibration to become points: give --calibration FILE.yaml");
+      const range::CalibratedImage image = range::read_calibrated_image(input, options.calibration);
+      const std::string source = std::string(to_string(*format)) + ", calibrated by " + options.calibration.string() +
+                                 (image.calibration.motion ? ", constant motion" : ", standing still");
+      return {NamedGrid{input.stem().string(), source,
+                        grid_from_image(image.image, image.calibration.calibration, image.poses), {}}};
+    }
+    case RangeFormat::organized_pcd: break;
+  }
+  refuse(input, "unexpected format");
+#else
+  refuse(input, std::string("a ") + to_string(*format) + ", which needs sfc::range, and this build lacks it (it reads "
+                                                         "organized PCD only)");
+#endif
+}
+
+geometry::TriangleMesh load_surface(const fs::path& input, const LoadOptions& options,
+                                    const geometry::OrganizedMeshOptions& meshing) {
+  if (!detect_range_format(input)) return load_mesh_or_points(input);
+  geometry::TriangleMesh all;
+  geometry::OrganizedMesher mesher(meshing);
+  for (const auto& g : load_grids(input, options)) {
+    const geometry::TriangleMesh& m = mesher.mesh(g.grid);
+    const int base = static_cast<int>(all.vertices.size());
+    all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
+    all.normals.insert(all.normals.end(), m.normals.begin(), m.normals.end());
+    for (auto t : m.triangles) {
+      for (auto& v : t) v += base;
+      all.triangles.push_back(t);
+    }
+  }
+  return all;
 }
 
 geometry::TriangleMesh load_mesh_or_points(const fs::path& input) {

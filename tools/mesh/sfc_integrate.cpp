@@ -1,6 +1,7 @@
 // sfc-integrate INPUT... [--poses FILE] -o MESH.ply: fuse registered passes into one mesh by
-// volumetric integration along the sensor rays. Scan directories contribute every pass (already
-// in the world frame); organized PCDs are placed by --poses (Stanford .conf bmesh lines).
+// volumetric integration along the sensor rays. Inputs are range scans (cli_support's load_grids):
+// scan directories contribute every pass (already in the world frame); single scans (organized
+// PLY or PCD, calibrated images) are placed by --poses (Stanford .conf bmesh lines) when given.
 #include "cli_support.hpp"
 
 #include "sfc/geometry/volumetric_integration.hpp"
@@ -19,7 +20,9 @@ int run(int argc, char** argv) {
   std::string poses_path, output;
   bool ascii = false;
   sfc::geometry::IntegrationOptions o;
-  app.add_option("INPUT", inputs, "scan directories or organized PCD files")->required();
+  sfc::mesh_cli::LoadOptions load;
+  app.add_option("INPUT", inputs, "range scans: scan directories, organized PLY (range_grid) or PCD, 16-bit PGM/PNG")->required();
+  app.add_option("--calibration", load.calibration, "calibration YAML of 16-bit PGM/PNG range images");
   app.add_option("--poses", poses_path, "Stanford .conf: 'bmesh SCAN tx ty tz qx qy qz qw', p -> R(q)^T p + t");
   app.add_option("-o,--output", output, "output mesh (.ply or .obj)")->required();
   app.add_option("--voxel", o.voxel_size, "voxel size in scan units (about the pixel spacing)");
@@ -37,7 +40,7 @@ int run(int argc, char** argv) {
     sfc::mesh_cli::Progress progress("integrating");
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       const std::filesystem::path in(inputs[i]);
-      for (const auto& g : sfc::mesh_cli::load_grids(in)) {
+      for (const auto& g : sfc::mesh_cli::load_grids(in, load)) {
         Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
         if (!conf.empty()) {
           auto it = conf.find(in.filename().string());

@@ -1,6 +1,8 @@
 // sfc-register SOURCE TARGET [--init tx ty tz qx qy qz qw] [--json]: point-to-plane ICP of SOURCE
-// onto TARGET. The initial guess maps a source point p to R(q) p + t; the result is the 4x4
-// transform mapping SOURCE onto TARGET, with RMS and overlap.
+// onto TARGET. Either may be a range scan (any format load_grids reads: it is meshed first, so
+// ICP gets normals facing the sensor), a mesh or a point file. The initial guess maps a source
+// point p to R(q) p + t; the result is the 4x4 transform mapping SOURCE onto TARGET, with RMS and
+// overlap.
 #include "cli_support.hpp"
 
 #include "sfc/geometry/icp.hpp"
@@ -20,18 +22,20 @@ int run(int argc, char** argv) {
   std::vector<double> init;
   bool json = false;
   sfc::geometry::IcpOptions o;
-  app.add_option("SOURCE", source_path, "moving scan (PLY, PCD or text points)")->required();
+  sfc::mesh_cli::LoadOptions load;
+  app.add_option("SOURCE", source_path, "moving scan: a range scan (as sfc mesh reads), a PLY mesh, PLY/PCD/text points")->required();
   app.add_option("TARGET", target_path, "fixed scan")->required();
   app.add_option("--init", init, "initial guess tx ty tz qx qy qz qw: p -> R(q) p + t")->expected(7);
   app.add_option("--max-distance", o.max_correspondence_distance, "pairs farther apart are rejected (scan units)");
   app.add_option("--iterations", o.max_iterations, "iteration limit");
   app.add_option("--outlier-sigmas", o.outlier_sigmas, "robust residual cut, 0 to disable");
   app.add_option("--aligned", aligned_path, "write SOURCE transformed onto TARGET here (PLY)");
+  app.add_option("--calibration", load.calibration, "calibration YAML of 16-bit PGM/PNG range images");
   app.add_flag("--json", json, "print the result as JSON");
   CLI11_PARSE(app, argc, argv);
 
-  const auto source_mesh = sfc::mesh_cli::load_mesh_or_points(source_path);
-  const auto target_mesh = sfc::mesh_cli::load_mesh_or_points(target_path);
+  const auto source_mesh = sfc::mesh_cli::load_surface(source_path, load);
+  const auto target_mesh = sfc::mesh_cli::load_surface(target_path, load);
   Eigen::Matrix4d initial = Eigen::Matrix4d::Identity();
   if (!init.empty()) {
     const Eigen::Quaterniond q(init[6], init[3], init[4], init[5]);
