@@ -1,0 +1,1 @@
+sfc_add_present_subdirectories(mesh)
