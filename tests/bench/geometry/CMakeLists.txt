@@ -29,3 +29,20 @@ if(TARGET sfc::sim AND TARGET sfc::core AND TARGET sfc_plugin_range_mesh AND TAR
   add_test(NAME geometry.bench_range_plugins_smoke COMMAND bench_range_plugins --images 1 --repeat 1 --profiles 128)
   set_tests_properties(geometry.bench_range_plugins_smoke PROPERTIES LABELS geometry)
 endif()
+
+# The toolbox (sfc integrate, sfc register) on real multi-view range scans with their .conf poses
+# (data not shipped: see docs/geometry.md); run by hand, not by ctest.
+if(TARGET sfc_mesh_cli AND TARGET sfc::superquadric)
+  add_executable(bench_range_scans bench_range_scans.cpp)
+  target_link_libraries(bench_range_scans PRIVATE sfc_mesh_cli sfc::superquadric)
+  target_include_directories(bench_range_scans PRIVATE ${PROJECT_SOURCE_DIR}/tools/mesh)
+  target_compile_definitions(bench_range_scans PRIVATE SFC_BENCH_TOOLS_DIR="$<TARGET_FILE_DIR:sfc-integrate>")
+  add_dependencies(bench_range_scans sfc-integrate sfc-register)
+endif()
+# ctest smoke-runs it on the tools test's synthetic views (an ellipsoid, six range_grid PLYs + .conf).
+if(TARGET bench_range_scans AND TARGET test_mesh_tools)
+  set(_views ${CMAKE_CURRENT_BINARY_DIR}/range_scans_smoke)
+  add_test(NAME geometry.bench_range_scans_smoke
+           COMMAND sh -c "'$<TARGET_FILE:test_mesh_tools>' --write-views '${_views}' && '$<TARGET_FILE:bench_range_scans>' --conf '${_views}/views.conf' --trials 1")
+  set_tests_properties(geometry.bench_range_scans_smoke PROPERTIES LABELS geometry)
+endif()

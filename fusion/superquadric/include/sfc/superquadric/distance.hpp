@@ -8,6 +8,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -27,6 +28,10 @@ namespace sfc::superquadric {
 
 /// mean over `points` of the exact distance to the nearest triangle of `mesh`.
 double mean_distance_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh);
+
+/// The same distance for every point, in order (for medians and quantiles); empty when `mesh`
+/// has no triangles.
+std::vector<double> distances_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh);
 
 /// Symmetric surface Chamfer distance between two meshes: area-uniform samples of each against the
 /// other's triangles (free of the sampling floor a point-to-point Chamfer has).
