@@ -7,11 +7,16 @@
 //   test_mesh_tools --write-views DIR     (writes the views and views.conf, for bench_range_scans)
 #include "range_views.hpp"
 #include "test_files.hpp"
+#include "test_support.hpp"  // tests/sensors/range: the fan calibration
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sfc/geometry/icp.hpp>
 #include <sfc/geometry/mesh_io.hpp>
+#include <sfc/range/calibration.hpp>
+#include <sfc/range/image_files.hpp>
+#include <sfc/range/profile_poses.hpp>
+#include <sfc/range/scan_format.hpp>
 
 #include <sys/wait.h>
 
@@ -205,6 +210,50 @@ TEST_F(MeshTools, AnOrganizedPcdOfTheSameScanMeshesTheSame) {
   // A viewpoint 1 m up is nearly the PLY's parallel rays: the same triangles but for a few grazing ones.
   EXPECT_NEAR(static_cast<double>(from_pcd.triangle_count()), static_cast<double>(from_ply.triangle_count()),
               0.01 * static_cast<double>(from_ply.triangle_count()));
+}
+
+// The project's own formats through the same loader: a scan directory (and its scan.yaml) and the
+// same pass as a 16-bit PGM with its calibration file give the same mesh, point for point.
+TEST_F(MeshTools, AScanDirectoryAndACalibratedImageOfOnePassMeshTheSame) {
+  const int columns = 64, bins = 256;
+  const range::CalibrationFile calibration{range::testing::fan_calibration(columns, bins), 0xFFFF,
+                                           range::ConstantMotion{0.5, 250}};
+  range::RangeImage image(columns, 120);
+  for (std::size_t p = 0; p < image.profiles(); ++p)  // a corrugated sheet, a dropout stripe
+    for (int c = 0; c < columns; ++c)
+      image.codes()[p * columns + c] = c == 20 ? std::uint16_t{0xFFFF} : static_cast<std::uint16_t>(100 + 30 * std::sin(0.1 * p + 0.2 * c));
+  range::save_calibration_file(dir_ / "calibration.yaml", calibration);
+  range::write_pgm16(dir_ / "pass.pgm", image);
+  const auto poses = range::ProfilePoses::constant_speed(Eigen::Isometry3d::Identity(), 0.5, 250);
+  range::Scan scan;
+  scan.scene = "corrugated";
+  scan.calibration = calibration;
+  range::ScanPass pass;
+  pass.name = "pass-00";
+  pass.range = image;
+  for (std::size_t p = 0; p < image.profiles(); ++p) pass.poses.push_back(poses.pose(p));
+  scan.passes.push_back(pass);
+  range::write_scan(dir_ / "scan", scan);
+
+  const ToolRun a = run_tool("mesh", (dir_ / "scan").string() + " -o " + (dir_ / "a.ply").string(), dir_);
+  const ToolRun b = run_tool("mesh", (dir_ / "scan" / "scan.yaml").string() + " -o " + (dir_ / "b.ply").string(), dir_);
+  const ToolRun c = run_tool("mesh", (dir_ / "pass.pgm").string() + " --calibration " + (dir_ / "calibration.yaml").string() +
+                                         " -o " + (dir_ / "c.ply").string(),
+                             dir_);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.out.find("16-bit range image, calibrated by"), std::string::npos) << c.out;
+  const auto ma = geometry::read_mesh(dir_ / "a.ply"), mb = geometry::read_mesh(dir_ / "b.ply"), mc = geometry::read_mesh(dir_ / "c.ply");
+  EXPECT_EQ(ma.vertex_count(), static_cast<std::size_t>(columns - 1) * image.profiles());  // all but the dropouts
+  EXPECT_GT(ma.triangle_count(), ma.vertex_count());
+  ASSERT_EQ(mb.vertex_count(), ma.vertex_count());
+  ASSERT_EQ(mc.vertex_count(), ma.vertex_count());
+  EXPECT_EQ(mc.triangle_count(), ma.triangle_count());
+  for (std::size_t i = 0; i < ma.vertex_count(); ++i) {
+    ASSERT_EQ(mb.vertices[i], ma.vertices[i]) << i;
+    ASSERT_LT((mc.vertices[i] - ma.vertices[i]).norm(), 1e-6f) << i;
+  }
 }
 
 TEST_F(MeshTools, InputsThatAreNotRangeScansAreRefusedNamingWhatIsAccepted) {
