@@ -9,7 +9,8 @@
 //    compared with the union of the input views (each point placed by the .conf): the distance from
 //    every input point to the integrated surface (median, p95, fraction within 1 and 2 voxels), and
 //    from every integrated vertex to the nearest input view's organized mesh (what the integration
-//    added that no view saw). Wall and CPU time of the tool, vertex and triangle counts. With
+//    added that no view saw). Wall and CPU time of the tool, vertex and triangle counts; and how
+//    the views agree under the poses (the fraction of their points on another view's surface). With
 //    --reference (e.g. the repository's own reconstruction), both directions against it too.
 // 2. Registration: every view but the first is registered by `sfc register` onto the view it
 //    overlaps most (by the .conf poses), from the .conf's relative pose perturbed by a rotation of
@@ -233,6 +234,28 @@ int bench(const Options& opt) {
   std::printf("%zu views, median pixel spacing %.4g, voxel %.4g, object radius %.4g (scan units)\n", views.size(), spacing,
               voxel, radius);
 
+  // How the views agree under the .conf: the fraction of each view's points within 2 voxels of
+  // another view's surface (misplaced views overlap nowhere), and each pair's overlap.
+  std::vector<std::vector<double>> overlap(views.size(), std::vector<double>(views.size(), 0));
+  std::vector<double> agreement;
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    std::vector<double> nearest(views[i].world.size(), HUGE_VAL);
+    for (std::size_t j = 0; j < views.size(); ++j) {
+      if (j == i) continue;
+      const auto d = sfc::superquadric::distances_to_mesh(views[i].world, views[j].surface);
+      overlap[i][j] = fraction_within(d, 2 * voxel);
+      for (std::size_t k = 0; k < d.size(); ++k) nearest[k] = std::min(nearest[k], d[k]);
+    }
+    agreement.push_back(fraction_within(nearest, 2 * voxel));
+  }
+  double seen_twice = 0, points = 0;
+  for (std::size_t i = 0; i < views.size(); ++i)
+    seen_twice += agreement[i] * static_cast<double>(views[i].world.size()), points += static_cast<double>(views[i].world.size());
+  std::printf("views' agreement under the poses: %.1f %% of the points lie within 2 voxels of another view's surface "
+              "(per view %.1f to %.1f %%)\n",
+              100 * seen_twice / points, 100 * *std::min_element(agreement.begin(), agreement.end()),
+              100 * *std::max_element(agreement.begin(), agreement.end()));
+
   const fs::path work = opt.work.empty() ? fs::temp_directory_path() / ("bench_range_scans." + std::to_string(::getpid())) : opt.work;
   fs::create_directories(work);
   const std::string tools = opt.tools.string();
@@ -297,7 +320,7 @@ int bench(const Options& opt) {
               opt.trials, opt.angle_deg, shift, fine_gate);
   std::mt19937 rng(opt.seed);
   struct Stage {
-    std::vector<double> rot, trans, seconds;
+    std::vector<double> rot, trans, seconds, cpu;
     int converged = 0;
   } stages[2];
   int runs = 0;
@@ -313,18 +336,15 @@ int bench(const Options& opt) {
     const double re = sfc::geometry::rotation_difference_deg(result, truth), te = sfc::geometry::translation_difference(result, truth);
     const bool ok = j["converged"].get<bool>();
     stage.converged += ok;
-    stage.rot.push_back(re), stage.trans.push_back(te), stage.seconds.push_back(rr.wall_s);
-    std::printf(" -> %s %.4f deg / %.3g (rms %.3g, %d it, %.2f s)", ok ? "" : "NOT converged", re, te, j["rms"].get<double>(),
-                j["iterations"].get<int>(), rr.wall_s);
+    stage.rot.push_back(re), stage.trans.push_back(te), stage.seconds.push_back(rr.wall_s), stage.cpu.push_back(rr.cpu_s);
+    std::printf(" -> %s %.4f deg / %.3g (rms %.3g, %d it, %.2f s CPU)", ok ? "" : "NOT converged", re, te, j["rms"].get<double>(),
+                j["iterations"].get<int>(), rr.cpu_s);
   };
   for (std::size_t i = 1; i < views.size(); ++i) {
     std::size_t best = 0;
     double best_overlap = -1;
-    for (std::size_t j = 0; j < views.size(); ++j) {
-      if (j == i) continue;
-      const double o = fraction_within(sfc::superquadric::distances_to_mesh(views[i].world, views[j].surface), 2 * voxel);
-      if (o > best_overlap) best_overlap = o, best = j;
-    }
+    for (std::size_t j = 0; j < views.size(); ++j)
+      if (j != i && overlap[i][j] > best_overlap) best_overlap = overlap[i][j], best = j;
     const View& s = views[i];
     const View& t = views[best];
     const Eigen::Matrix4d truth = t.pose.inverse() * s.pose;  // source scan -> target scan
@@ -347,11 +367,11 @@ int bench(const Options& opt) {
   }
   for (int k = 0; k < 2; ++k) {
     const Stage& st = stages[k];
-    const Quantiles qr = quantiles(st.rot), qt = quantiles(st.trans), qs = quantiles(st.seconds);
+    const Quantiles qr = quantiles(st.rot), qt = quantiles(st.trans), qs = quantiles(st.seconds), qc = quantiles(st.cpu);
     std::printf("registration, %s: %d of %d converged; rotation error median %.4f deg, p95 %.4f, max %.4f deg; translation "
-                "error median %.3g, max %.3g (%.2f voxel); sfc-register median %.2f s wall\n",
+                "error median %.3g, max %.3g (%.2f voxel); sfc-register median %.2f s wall, %.2f s CPU\n",
                 k == 0 ? "wide gate" : "then narrow gate", st.converged, runs, qr.median, qr.p95, qr.max, qt.median, qt.max,
-                qt.max / voxel, qs.median);
+                qt.max / voxel, qs.median, qc.median);
   }
   if (opt.work.empty()) fs::remove_all(work);
   return 0;

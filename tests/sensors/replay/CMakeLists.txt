@@ -1,12 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Shared test data (real scans); tests that need it skip with a reason when it is absent.
-set(SFC_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "shared real-sensor test data")
-
 add_executable(test_replay recording_test.cpp player_test.cpp recorder_test.cpp ply_range_grid_test.cpp)
 target_link_libraries(test_replay PRIVATE sfc::replay GTest::gtest_main)
-target_compile_definitions(test_replay PRIVATE SFC_SHARED_DATA_DIR="${SFC_SHARED_DATA_DIR}")
 gtest_discover_tests(test_replay TEST_PREFIX "replay." PROPERTIES LABELS replay)
 
 # The plugins in the real host (sfc-brick), on a pass recorded by sfc scan.

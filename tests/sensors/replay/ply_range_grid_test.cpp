@@ -1,5 +1,6 @@
 // The organized PLY (range_grid) reader on small files written here in every encoding, its
-// errors, the replay of such a file, and, when present, real Stanford repository scans.
+// viewpoint rules, its errors and the replay of such a file. Real Stanford repository scans are
+// bench_range_scans' (tests/bench/geometry): CI cannot fetch them.
 #include "replay_support.hpp"
 
 #include <sfc/range/input_error.hpp>
@@ -14,7 +15,6 @@
 namespace sfc::range {
 namespace {
 
-namespace fs = std::filesystem;
 using replay::testing::error_of;
 
 // A 3 x 2 grid: cells 0, 2, 3, 5 hold vertices 0..3; cells 1 and 4 are empty. Vertices carry
@@ -193,33 +193,6 @@ TEST(PlyRangeGrid, ReplaysAsOnePointGridPerFile) {
   EXPECT_EQ(loaded.recordings[0].kind, replay::Recording::Kind::points);
   EXPECT_EQ(loaded.recordings[0].units(), 1u);
   EXPECT_EQ(loaded.recordings[0].points.valid_count(), 4u);
-}
-
-// Real scans, if the shared data has them (Stanford 3D Scanning Repository range scans, e.g. the
-// Cyberware range_grid .ply files of a model's data/ folder, under SFC_SHARED_DATA_DIR/stanford).
-TEST(PlyRangeGrid, ReadsRealStanfordScans) {
-  const fs::path root = fs::path(SFC_SHARED_DATA_DIR) / "stanford";
-  std::vector<fs::path> files;
-  if (fs::is_directory(root))
-    for (const auto& e : fs::recursive_directory_iterator(root))
-      if (e.path().extension() == ".ply" && is_ply_range_grid(e.path())) files.push_back(e.path());
-  if (files.empty())
-    GTEST_SKIP() << "no organized (range_grid) PLY under " << root
-                 << ": put Stanford repository range scans there to run this test";
-  for (const auto& f : files) {
-    SCOPED_TRACE(f.string());
-    const RangeGridScan scan = read_ply_range_grid(f);
-    EXPECT_GT(scan.points.valid_count(), 0u);
-    EXPECT_LE(scan.points.valid_count(), scan.vertex_count);
-    EXPECT_EQ(std::stoul(scan.obj_info.at("num_cols")), scan.points.width);
-    if (scan.obj_info.count("is_cyberware_data") && scan.obj_info.at("is_cyberware_data") == "1") {
-      EXPECT_EQ(scan.viewpoint, RangeGridViewpoint::line_of_sight_z);
-    }
-    for (std::size_t i = 0; i < scan.points.points.size(); ++i)
-      if (scan.points.valid[i]) {
-        ASSERT_TRUE(scan.points.points[i].allFinite()) << "cell " << i;
-      }
-  }
 }
 
 }  // namespace
