@@ -147,6 +147,12 @@ std::unique_ptr<Brick> Brick::build(const manifest::Manifest& manifest, bool cre
     } catch (const manifest::ManifestError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
       continue;
+    } catch (const nlohmann::json::exception& e) {
+      // The manifest's text is checked to be UTF-8; a path resolved against a folder whose name is
+      // not UTF-8 still can be, and JSON cannot carry it to the plugin.
+      problem(spec.config_where, "module '" + spec.name + "' config cannot be handed to the plugin as JSON (" +
+                                     e.what() + "); every text in it, resolved paths included, must be UTF-8");
+      continue;
     }
     brick->modules_.push_back(std::make_unique<ModuleRunner>(spec, lib, std::move(config_json), brick->context_));
     by_name[spec.name] = brick->modules_.back().get();

@@ -73,6 +73,9 @@ int run_host(const HostOptions& options) {
   } catch (const manifest::ManifestError& e) {
     log_problems("invalid brick", e);
     return exit_invalid;
+  } catch (const std::exception& e) {
+    log::error("invalid brick", {{"error", e.what()}});
+    return exit_invalid;
   }
   if (auto why = brick->start()) {
     log::error("brick failed to start", {{"error", *why}});
@@ -105,6 +108,11 @@ int run_host(const HostOptions& options) {
         next = Brick::build(read_manifest(options));
       } catch (const manifest::ManifestError& e) {
         log_problems("reload refused, the running brick continues", e);
+        continue;
+      } catch (const std::exception& e) {
+        // Whatever else building the new brick throws is a refused reload too: the promise is that
+        // the running brick continues.
+        log::error("reload refused, the running brick continues", {{"error", e.what()}});
         continue;
       }
       manifest::Manifest previous = brick->manifest();

@@ -90,6 +90,36 @@ TEST(RuntimeHost, ABrokenReloadLeavesTheRunningBrickAlone) {
   EXPECT_EQ(host.log().find("reload complete"), std::string::npos);
 }
 
+// A byte that is not UTF-8 in a config string of the reloaded manifest (here the sink's report path)
+// used to pass the reader and abort the host (exit 134) when the config was serialized for the plugin.
+TEST(RuntimeHost, AReloadWithTextThatIsNotUtf8IsRefusedAndTheBrickRunsOn) {
+  sfc::test::ScratchDir dir;
+  auto manifest = dir.manifest("brick.yaml", pipeline(dir, "first.json"));
+  HostProcess host({"run", manifest.string()}, dir / "host.log");
+  ASSERT_TRUE(host.wait_for_log("brick running")) << host.log();
+  std::this_thread::sleep_for(200ms);
+  dir.manifest("brick.yaml", pipeline(dir, "bad\xFFname.json"));
+  host.signal(SIGHUP);
+  ASSERT_TRUE(host.wait_for_log("reload refused, the running brick continues")) << host.log();
+  EXPECT_TRUE(std::regex_search(host.log(), std::regex("brick\\.yaml:13:22: invalid UTF-8 in the text '.*/bad\\.\\.\\.': "
+                                                       "its byte [0-9]+ is 0xFF, which does not begin a valid UTF-8 sequence")))
+      << host.log();
+  // Still running: the next reload, of a good manifest, is taken.
+  std::this_thread::sleep_for(200ms);
+  dir.manifest("brick.yaml", pipeline(dir, "second.json"));
+  host.signal(SIGHUP);
+  ASSERT_TRUE(host.wait_for_log("reload complete")) << host.log();
+  std::this_thread::sleep_for(200ms);
+  host.signal(SIGTERM);
+  ASSERT_EQ(host.wait(), 0) << host.log();
+  auto first = sfc::test::read_report(dir / "first.json");
+  auto second = sfc::test::read_report(dir / "second.json");
+  ASSERT_TRUE(first.is_object() && second.is_object()) << host.log();
+  EXPECT_GT(first["frames"], 0);
+  EXPECT_GT(second["frames"], 0);
+  EXPECT_FALSE(fs::exists(dir / "bad\xFFname.json"));
+}
+
 TEST(RuntimeHost, AReloadWhoseModuleFailsToStartRollsBack) {
   sfc::test::ScratchDir dir;
   auto manifest = dir.manifest("brick.yaml", pipeline(dir, "first.json"));

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <regex>
@@ -120,7 +121,22 @@ class ManifestReader {
       void OnDocumentEnd() override {}
       void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
       void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+      // yaml-cpp passes the bytes of a UTF-8 file through unchecked, so text that is not UTF-8 would
+      // reach a plugin's config, which is JSON and cannot hold it. Keys and values are checked here,
+      // on the parser's events: aliases are not expanded, and comments (which reach no one) are not
+      // judged.
+      std::vector<std::pair<YAML::Mark, std::string>> bad_text;
+      void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
+        if (starts.size() != 1) return;
+        if (const auto bad = detail::invalid_utf8_offset(value)) {
+          char hex[8];
+          std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(value[*bad]));
+          bad_text.emplace_back(mark, "invalid UTF-8 in the text " + quote(value.substr(0, *bad) + "...") + ": its byte " +
+                                          std::to_string(*bad + 1) + " is " + hex +
+                                          ", which does not begin a valid UTF-8 sequence; a manifest's text must be "
+                                          "UTF-8 (save the file as UTF-8; non-ASCII characters are fine encoded so)");
+        }
+      }
       void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
       void OnSequenceEnd() override {}
       void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
@@ -128,6 +144,9 @@ class ManifestReader {
     } handler;
     std::istringstream in{std::string(text)};
     YAML::Parser parser(in);
+    const auto report_bad_text = [&] {
+      for (const auto& [mark, message] : handler.bad_text) error({file_, mark.line + 1, mark.column + 1}, message);
+    };
     while (parser.HandleNextDocument(handler)) {
       const auto& starts = handler.starts;
       if (starts.size() >= 2 && starts[starts.size() - 1].pos == starts[starts.size() - 2].pos) {
@@ -135,15 +154,18 @@ class ManifestReader {
         const std::size_t pos = static_cast<std::size_t>(stuck.pos);
         const std::string found = pos < text.size() ? quote(std::string(1, text[pos])) : "the end of the file";
         error({file_, stuck.line + 1, stuck.column + 1}, "YAML syntax error: unexpected " + found);
+        report_bad_text();
         return;
       }
       if (starts.size() >= 2) {
         const YAML::Mark& second = starts[1];
         error({file_, second.line + 1, second.column + 1},
               "a manifest is a single YAML document, but a second one starts here (remove the '---' separator)");
+        report_bad_text();
         return;
       }
     }
+    report_bad_text();
   }
 
   void error(Location where, std::string message) { diagnostics_.push_back({std::move(where), std::move(message)}); }

@@ -26,13 +26,46 @@ std::string quote(std::string_view text) {
   constexpr std::size_t limit = 60;
   std::string out = "'";
   if (text.size() > limit) {
-    out.append(text.substr(0, limit));
+    std::size_t cut = limit;  // not inside a UTF-8 sequence
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    out.append(text.substr(0, cut));
     out += "...";
   } else {
     out.append(text);
   }
   out += "'";
   return out;
+}
+
+std::optional<std::size_t> invalid_utf8_offset(std::string_view text) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = p[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    // The lead byte fixes the length and the range of the second byte (RFC 3629, table 3-7 of Unicode),
+    // which rules out overlong forms, surrogates and code points past U+10FFFF.
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;
+    if (c >= 0xC2 && c <= 0xDF) length = 2;
+    else if (c == 0xE0) length = 3, low = 0xA0;
+    else if (c == 0xED) length = 3, high = 0x9F;
+    else if (c >= 0xE1 && c <= 0xEF) length = 3;
+    else if (c == 0xF0) length = 4, low = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) length = 4;
+    else if (c == 0xF4) length = 4, high = 0x8F;
+    else return i;
+    if (i + length > n) return i;
+    if (p[i + 1] < low || p[i + 1] > high) return i;
+    for (std::size_t k = 2; k < length; ++k)
+      if ((p[i + k] & 0xC0) != 0x80) return i;
+    i += length;
+  }
+  return std::nullopt;
 }
 
 std::string describe(const YAML::Node& node) {

@@ -32,6 +32,10 @@ std::optional<double> to_number(const YAML::Node& node);
 std::optional<bool> to_boolean(const YAML::Node& node);  // true/True/TRUE, false/False/FALSE
 
 std::string quote(std::string_view text);  // 'text', shortened when long
+
+// Where `text` first stops being UTF-8 (a stray continuation byte, a truncated or overlong sequence, a
+// surrogate or a code point past U+10FFFF): the byte's offset, or nullopt when all of it is UTF-8.
+std::optional<std::size_t> invalid_utf8_offset(std::string_view text);
 std::string join(const std::vector<std::string>& items, std::string_view separator = ", ");
 std::string show(const nlohmann::json& value);  // strings single-quoted, the rest as JSON
 // Shortest text that reads back as the same double: 2 not 2.0, 0.1 not 0.10000000000000001.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "diagnostics_matchers.hpp"
+#include "sfc/manifest/config_schema.hpp"
 #include "sfc/manifest/manifest.hpp"
 
 namespace sfc::manifest {
@@ -317,6 +318,47 @@ modules:
     EXPECT_NE(what.find("x.yaml:2:16: health_period = -2"), std::string::npos) << what;
     EXPECT_NE(what.find("\nx.yaml:4:21: module 'a' has unknown kind 'sensr'"), std::string::npos) << what;
   }
+}
+
+// Text that is not UTF-8 is refused where it stands, whatever kind of bad sequence it is; the
+// message shows the valid part before it and never the bad bytes themselves.
+TEST(ManifestErrors, TextThatIsNotUtf8IsPlacedAndNamed) {
+  const std::string head = "brick: demo\nmodules:\n  - name: ticker\n    kind: sensor\n    plugin: ticker\n";
+  struct Case {
+    const char* bytes;
+    const char* hex;
+    const char* what;
+  };
+  for (const Case& c : {Case{"\xFF", "0xFF", "a byte that is never UTF-8"},
+                        Case{"\x80", "0x80", "a stray continuation byte"},
+                        Case{"\xC0\xAF", "0xC0", "an overlong form of '/'"},
+                        Case{"\xED\xA0\x80", "0xED", "a UTF-16 surrogate"},
+                        Case{"\xF4\x90\x80\x80", "0xF4", "a code point past U+10FFFF"},
+                        Case{"\xE2\x82", "0xE2", "a sequence cut short"}}) {
+    const std::string yaml = head + "    config: {scene: \"caf" + c.bytes + "\", rate: 5}\n";
+    const auto d = testing::manifest_errors(yaml);
+    EXPECT_TRUE(testing::has_diagnostic(d, 6, 21, {"invalid UTF-8 in the text 'caf...': its byte 4 is " +
+                                                   std::string(c.hex) + ", which does not begin a valid UTF-8 sequence",
+                                                   "must be UTF-8"}))
+        << c.what << "\n" << testing::dump(d);
+    EXPECT_EQ(d.size(), 1u) << testing::dump(d);
+    EXPECT_EQ(d[0].message.find(c.bytes), std::string::npos) << "the bad bytes are not echoed";
+  }
+  // In a key, and in a plain value: the place is the key's or the value's.
+  auto d = testing::manifest_errors(head + "    config:\n      sc\xFEne: x\n      other: ab\xFF\n");
+  EXPECT_TRUE(testing::has_diagnostic(d, 7, 7, {"invalid UTF-8 in the text 'sc...': its byte 3 is 0xFE"})) << testing::dump(d);
+  EXPECT_TRUE(testing::has_diagnostic(d, 8, 14, {"invalid UTF-8 in the text 'ab...': its byte 3 is 0xFF"})) << testing::dump(d);
+}
+
+TEST(ManifestErrors, Utf8TextPassesAndBytesInCommentsAreNotJudged) {
+  const std::string yaml = "brick: demo  # caf\xE9, written in Latin-1\nmodules:\n  - name: ticker\n"
+                           "    kind: sensor\n    plugin: ticker\n"
+                           "    config: {label: \"caf\xC3\xA9 \xE6\x97\xA5\xE6\x9C\xAC \xF0\x9F\x9A\x97\"}\n";
+  const Manifest m = parse_manifest_text(yaml, "demo.yaml", "/bricks");
+  const nlohmann::json schema = nlohmann::json::parse(R"({"type": "object", "properties": {"label": {"type": "string", "maxLength": 10}}})");
+  const nlohmann::json config = validate_config(m.modules[0].config, schema, m.modules[0].config_where, "ticker");
+  EXPECT_EQ(config["label"], "caf\xC3\xA9 \xE6\x97\xA5\xE6\x9C\xAC \xF0\x9F\x9A\x97");
+  EXPECT_NO_THROW((void)config.dump());
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Damaged manifests and configs: whatever the text, the reader either returns a manifest or throws a
 // ManifestError whose every diagnostic has a place in the file; nothing else escapes, and nothing
 // hangs (yaml-cpp's LoadAll ran out of memory on a stray leading ',', see ManifestErrors).
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,49 @@ TEST(ManifestRobustness, MutatedManifestsFailOnlyWithPlacedDiagnostics) {
   // Both outcomes occur, so the mutations exercise the checks rather than only the YAML parser.
   EXPECT_GT(parsed, 100);
   EXPECT_GT(rejected, 700);
+}
+
+// The mutation a user's editor or a bad copy makes: any byte, not only YAML's punctuation. Before the
+// reader checked the text's encoding, a byte that is not UTF-8 inside a config string passed the
+// reader and the validator and then aborted the host when the config was serialized for the plugin
+// (an uncaught nlohmann::json type_error), in `sfc-brick validate` and in a SIGHUP reload alike.
+TEST(ManifestRobustness, AnyByteMutationFailsWithPlacedDiagnosticsOrGivesSerializableConfigs) {
+  std::mt19937 rng(20261218);
+  int parsed = 0, rejected = 0, not_utf8 = 0;
+  for (int i = 0; i < 2000; ++i) {
+    std::string text = seed_manifest;
+    for (int e = 1 + static_cast<int>(rng() % 3); e > 0; --e) {
+      const std::size_t at = rng() % text.size();
+      const char byte = static_cast<char>(rng() % 256);
+      if (rng() % 2) text[at] = byte;
+      else text.insert(at, 1, byte);
+    }
+    try {
+      const Manifest m = parse_manifest_text(text, "fuzz.yaml", "/b");
+      ++parsed;
+      for (const auto& module : m.modules) {
+        nlohmann::json config;
+        try {
+          config = validate_config(module.config, schema, module.config_where, module.name);
+        } catch (const ManifestError&) {
+          continue;
+        }
+        EXPECT_NO_THROW((void)config.dump()) << "in:\n" << text;
+      }
+    } catch (const ManifestError& e) {
+      ++rejected;
+      for (const auto& d : e.diagnostics()) {
+        EXPECT_GT(d.where.line, 0) << d.to_string() << "\nin:\n" << text;
+        EXPECT_GT(d.where.column, 0) << d.to_string() << "\nin:\n" << text;
+        not_utf8 += d.message.starts_with("invalid UTF-8 in the text ");
+      }
+    }
+  }
+  std::printf("any-byte mutations: %d parsed, %d rejected, %d diagnostics of text that is not UTF-8\n", parsed,
+              rejected, not_utf8);
+  EXPECT_GT(parsed, 40);
+  EXPECT_GT(rejected, 1000);
+  EXPECT_GT(not_utf8, 50) << "the mutations reach the encoding check";
 }
 
 }  // namespace
