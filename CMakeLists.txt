@@ -36,6 +36,13 @@ if(SFC_SANITIZE)
   add_link_options(-fsanitize=${_sfc_sanitizers})
 endif()
 
+# The `fuzz` preset: tests/fuzz's harnesses as libFuzzer binaries (clang), everything they use
+# instrumented for coverage.
+option(SFC_FUZZ "Build the fuzz harnesses with libFuzzer (needs clang)" OFF)
+if(SFC_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 option(SFC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 add_compile_options(-Wall -Wextra)
 if(SFC_WARNINGS_AS_ERRORS)

@@ -1,0 +1,3 @@
+brick: demo-01
+modules:
+  - { name: ticker, kind: sensor, plugin: ticker }
