@@ -173,7 +173,7 @@ class SchemaChecker {
     if (types.empty()) return;
     for (const auto& [keyword, about] : keyword_types) {
       if (!schema.contains(keyword)) continue;
-      const bool applies = std::any_of(types.begin(), types.end(), [&](const std::string& t) {
+      const bool applies = std::any_of(types.begin(), types.end(), [&about = about](const std::string& t) {
         return t == about || (about == "number" && t == "integer");
       });
       if (!applies)

@@ -206,7 +206,7 @@ json ConfigValidator::validate_object(const YAML::Node& node, const json& schema
   if (properties) {
     for (const auto& [name, sub] : properties->items()) {
       if (out.contains(name)) continue;
-      if (std::any_of(entries.begin(), entries.end(), [&](const MapEntry& e) { return e.key == name; })) continue;
+      if (std::any_of(entries.begin(), entries.end(), [&name = name](const MapEntry& e) { return e.key == name; })) continue;
       json fill = default_for(sub);
       if (!fill.is_null() || (sub.contains("default") && sub["default"].is_null())) out[name] = std::move(fill);
     }

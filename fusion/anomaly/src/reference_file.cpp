@@ -1,6 +1,7 @@
 #include "sfc/anomaly/reference_file.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -24,7 +25,8 @@ PartSet parse_reference(std::string_view text, const std::string& origin) {
   } catch (const nlohmann::json::parse_error& e) {
     fail(origin, std::string("not JSON (") + e.what() + "); valid: an anomaly reference, see docs/anomaly.md");
   }
-  if (!doc.is_object() || doc.value("format", "") != kReferenceFormat)
+  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string() ||
+      doc["format"].get_ref<const std::string&>() != kReferenceFormat)
     fail(origin, std::string("\"format\" is not \"") + kReferenceFormat + "\"; valid: a file the anomaly plugin recorded");
   if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<int>() != kReferenceVersion)
     fail(origin, "\"version\" is " + (doc.contains("version") ? doc["version"].dump() : std::string("absent")) +
@@ -37,9 +39,13 @@ PartSet parse_reference(std::string_view text, const std::string& origin) {
     if (!j.is_object()) fail(origin, where + " is not an object");
     Part p;
     if (!j.contains("label") || !j["label"].is_number_integer()) fail(origin, where + ".label is not an integer");
+    if (j["label"].get<std::int64_t>() < INT32_MIN || j["label"].get<std::int64_t>() > INT32_MAX ||
+        (j["label"].is_number_unsigned() && j["label"].get<std::uint64_t>() > INT32_MAX))
+      fail(origin, where + ".label = " + j["label"].dump() + "; valid: an integer in -2147483648..2147483647");
     p.label = j["label"].get<int>();
     if (j.contains("point_count")) {
-      if (!j["point_count"].is_number_unsigned()) fail(origin, where + ".point_count is not a count; valid: an integer >= 0");
+      if (!j["point_count"].is_number_unsigned() || j["point_count"].get<std::uint64_t>() > UINT32_MAX)
+        fail(origin, where + ".point_count is not a count; valid: an integer 0..4294967295");
       p.point_count = j["point_count"].get<uint32_t>();
     }
     const auto& params = j.contains("params") ? j["params"] : nlohmann::json();
@@ -57,6 +63,8 @@ PartSet parse_reference(std::string_view text, const std::string& origin) {
       if (!(p.params[k] > 0 && p.params[k] < 2))
         fail(origin, where + ".params[" + std::to_string(k) + "] (a shape exponent) = " + std::to_string(p.params[k]) +
                          "; valid: 0 < epsilon < 2");
+    if (j.contains("residual_mean") && !(j["residual_mean"].is_number() && j["residual_mean"].get<double>() >= 0))
+      fail(origin, where + ".residual_mean = " + j["residual_mean"].dump() + "; valid: a number >= 0 (metres)");
     p.residual_mean = j.value("residual_mean", 0.0);
     parts.push_back(p);
   }

@@ -4,7 +4,10 @@
 
 #include "sfc/geometry/geometry_io_error.hpp"
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +36,21 @@ T load_scalar(const char* p, bool big_endian) {
   }
   std::memcpy(&value, bytes, sizeof(T));
   return value;
+}
+
+// A value read from a file, narrowed without undefined behaviour: out of float's range it becomes
+// +-infinity (what IEEE rounding gives), NaN stays NaN.
+inline float to_float(double v) {
+  constexpr double max = std::numeric_limits<float>::max();
+  if (v > max) return std::numeric_limits<float>::infinity();
+  if (v < -max) return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(v);
+}
+// The int a label or an index holds, or nothing when the value is not a whole number in int's range.
+inline std::optional<int> to_int(double v) {
+  if (!(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()) || v != std::floor(v))
+    return std::nullopt;
+  return static_cast<int>(v);
 }
 
 inline std::string byte_at(std::size_t offset) { return "byte " + std::to_string(offset); }

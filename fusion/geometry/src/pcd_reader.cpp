@@ -160,9 +160,11 @@ PointCloud read_pcd(const std::filesystem::path& path, const std::string& bytes,
     if (width < 0) header_error("neither POINTS nor WIDTH is given");
     points = width * std::max(height, 1LL);
   }
-  if (width >= 0 && height >= 0 && width * height != points)
+  long long cells = 0;
+  if (width >= 0 && height >= 0 && (__builtin_mul_overflow(width, height, &cells) || cells != points))
     header_error("WIDTH x HEIGHT = " + std::to_string(width) + " x " + std::to_string(height) + " = " +
-                 std::to_string(width * height) + " but POINTS = " + std::to_string(points) + "; they must agree");
+                 std::to_string(static_cast<double>(width) * static_cast<double>(height)) + " but POINTS = " +
+                 std::to_string(points) + "; they must agree");
 
   std::size_t point_bytes = 0, columns = 0;
   int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, ilabel = -1;
@@ -174,6 +176,8 @@ PointCloud read_pcd(const std::filesystem::path& path, const std::string& bytes,
     if (f.type == 'F' && f.size != 4 && f.size != 8)
       header_error("field '" + f.name + "' is TYPE F with SIZE " + std::to_string(f.size) + "; F needs SIZE 4 or 8");
     f.offset = *data == Data::ascii ? columns : point_bytes;
+    if (f.count > bytes.size())  // every value takes at least a byte: also keeps the sums below exact
+      header_error("field '" + f.name + "' has COUNT " + std::to_string(f.count) + ", more values than the file has bytes");
     point_bytes += f.size * f.count;
     columns += f.count;
     const int ii = static_cast<int>(i);
@@ -190,6 +194,24 @@ PointCloud read_pcd(const std::filesystem::path& path, const std::string& bytes,
   if (inx < 0 || iny < 0 || inz < 0) inx = iny = inz = -1;
 
   const std::size_t n = static_cast<std::size_t>(points);
+  // POINTS is only a claim: the data must be able to hold that many points before anything is sized
+  // by it (ascii: a value and a separator per column at least; binary: point_bytes each).
+  const std::size_t available = bytes.size() - pos;
+  if (*data == Data::ascii && n > (available + 1) / (2 * columns))
+    throw GeometryIoError(path, line_at(line_no + 1),
+                          "POINTS = " + std::to_string(n) + ", but the " + std::to_string(available) +
+                              " bytes after the header hold at most " + std::to_string((available + 1) / (2 * columns)) +
+                              " points of " + std::to_string(columns) + " values");
+  if (*data == Data::binary && n > available / point_bytes) {
+    const std::size_t complete = available / point_bytes;
+    throw GeometryIoError(path, byte_at(pos + complete * point_bytes),
+                          "file ends inside point " + std::to_string(complete) + " of " + std::to_string(n) +
+                              "; DATA binary needs " + std::to_string(n) + " points x " + std::to_string(point_bytes) +
+                              " bytes after the header, the file has " + std::to_string(available));
+  }
+  if (*data == Data::binary_compressed && n > (std::size_t{1} << 32) / point_bytes)
+    throw GeometryIoError(path, "header", "POINTS = " + std::to_string(n) + " x " + std::to_string(point_bytes) +
+                                              " bytes is more than DATA binary_compressed can hold (4 GiB)");
   if (layout) {
     layout->width = width >= 0 ? width : points;
     layout->height = height >= 0 ? height : 1;
@@ -201,13 +223,19 @@ PointCloud read_pcd(const std::filesystem::path& path, const std::string& bytes,
   if (ilabel >= 0) cloud.labels.resize(n);
   const auto store = [&](std::size_t r, std::size_t fi, double v) {
     const int f = static_cast<int>(fi);
-    if (f == ix) cloud.positions[r].x() = static_cast<float>(v);
-    else if (f == iy) cloud.positions[r].y() = static_cast<float>(v);
-    else if (f == iz) cloud.positions[r].z() = static_cast<float>(v);
-    else if (f == inx) cloud.normals[r].x() = static_cast<float>(v);
-    else if (f == iny) cloud.normals[r].y() = static_cast<float>(v);
-    else if (f == inz) cloud.normals[r].z() = static_cast<float>(v);
-    else if (f == ilabel) cloud.labels[r] = static_cast<int>(v);
+    if (f == ix) cloud.positions[r].x() = to_float(v);
+    else if (f == iy) cloud.positions[r].y() = to_float(v);
+    else if (f == iz) cloud.positions[r].z() = to_float(v);
+    else if (f == inx) cloud.normals[r].x() = to_float(v);
+    else if (f == iny) cloud.normals[r].y() = to_float(v);
+    else if (f == inz) cloud.normals[r].z() = to_float(v);
+    else if (f == ilabel) {
+      const auto label = to_int(v);
+      if (!label)
+        throw GeometryIoError(path, "point " + std::to_string(r),
+                              "label " + std::to_string(v) + " is not a whole number in int range");
+      cloud.labels[r] = *label;
+    }
   };
 
   if (*data == Data::ascii) {
@@ -275,10 +303,15 @@ PointCloud read_pcd(const std::filesystem::path& path, const std::string& bytes,
       throw GeometryIoError(path, byte_at(pos), "file ends before the binary_compressed sizes (two uint32 values)");
     const std::uint32_t compressed = load_scalar<std::uint32_t>(bytes.data() + pos, false);
     const std::uint32_t uncompressed = load_scalar<std::uint32_t>(bytes.data() + pos + 4, false);
-    if (uncompressed != n * point_bytes)
+    if (std::uint64_t{uncompressed} != std::uint64_t{n} * point_bytes)
       throw GeometryIoError(path, byte_at(pos + 4),
                             "uncompressed size " + std::to_string(uncompressed) + " does not match " + std::to_string(n) +
                                 " points x " + std::to_string(point_bytes) + " bytes = " + std::to_string(n * point_bytes));
+    // LZF turns 3 bytes into at most 264: a larger claim is corrupt, and is refused before allocating.
+    if (uncompressed / 88 > compressed)
+      throw GeometryIoError(path, byte_at(pos + 4),
+                            "uncompressed size " + std::to_string(uncompressed) + " cannot come from " +
+                                std::to_string(compressed) + " bytes of LZF data");
     if (bytes.size() - pos - 8 < compressed)
       throw GeometryIoError(path, byte_at(bytes.size()),
                             "file ends inside the compressed data: " + std::to_string(compressed) + " bytes announced, " +

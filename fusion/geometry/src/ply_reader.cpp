@@ -222,6 +222,21 @@ TriangleMesh read_ply(const std::filesystem::path& path, const std::string& byte
                             std::string("element vertex has no scalar property '") + axis + "'; it needs x, y and z");
   }
 
+  // A count in the header is only a claim: each row takes at least a byte per value and separator
+  // (binary: the values' sizes), so a count the rest of the file cannot hold is refused before
+  // anything is sized by it.
+  const std::size_t available = bytes.size() - pos;
+  for (const auto& e : elements) {
+    std::size_t row = 0;
+    for (const auto& p : e.properties) row += *format == Format::ascii ? 2 : scalar_size(p.is_list ? p.count_type : p.type);
+    const std::size_t fits = *format == Format::ascii ? (available + 1) / std::max<std::size_t>(row, 1) : available / std::max<std::size_t>(row, 1);
+    if (row > 0 && e.count > fits)
+      throw GeometryIoError(path, line_at(e.header_line),
+                            "element '" + e.name + "' has " + std::to_string(e.count) + " rows, but the " +
+                                std::to_string(available) + " bytes after the header hold at most " + std::to_string(fits) +
+                                "; the file is truncated or the count is wrong");
+  }
+
   // --- data ---
   TriangleMesh mesh;
   DataCursor cur(path, bytes, pos, *format, line_no + 1);
@@ -250,6 +265,7 @@ TriangleMesh read_ply(const std::filesystem::path& path, const std::string& byte
     if (ilabel >= 0 && is_face) mesh.face_labels.reserve(e.count);
 
     std::vector<int> polygon;
+    if (e.properties.empty()) continue;  // rows without values take no bytes
     for (std::size_t r = 0; r < e.count; ++r) {
       int face_label = 0;
       for (int pi = 0; pi < static_cast<int>(e.properties.size()); ++pi) {
@@ -260,12 +276,18 @@ TriangleMesh read_ply(const std::filesystem::path& path, const std::string& byte
           const std::string where = cur.where();
           const double n = cur.read(p.count_type, what);
           if (n < 0) throw GeometryIoError(path, where, "negative list count in " + what);
+          // Every item takes at least a byte, so a count beyond the bytes left is a corrupt file.
+          if (!(n <= static_cast<double>(bytes.size() - cur.position())) || n != std::floor(n))
+            throw GeometryIoError(path, where,
+                                  "list count " + std::to_string(n) + " in " + what + " is not a whole number of items " +
+                                      "the rest of the file could hold (" + std::to_string(bytes.size() - cur.position()) +
+                                      " bytes)");
           polygon.clear();
           for (long long k = 0; k < static_cast<long long>(n); ++k) {
             const double v = cur.read(p.type, "item " + std::to_string(k) + " of list '" + p.name + "' of " + e.name +
                                                   " " + std::to_string(r) + " of " + std::to_string(e.count));
             if (pi == iindices) {
-              if (v < 0 || v >= static_cast<double>(vertex_el->count))
+              if (!(v >= 0 && v < static_cast<double>(vertex_el->count)))  // NaN included
                 throw GeometryIoError(path, cur.where(),
                                       "face " + std::to_string(r) + " refers to vertex " + std::to_string((long long)v) +
                                           "; valid indices: 0.." + std::to_string(static_cast<long long>(vertex_el->count) - 1));
@@ -279,16 +301,24 @@ TriangleMesh read_ply(const std::filesystem::path& path, const std::string& byte
         } else {
           const double v = cur.read(p.type, "property '" + p.name + "' of " + e.name + " " + std::to_string(r) + " of " +
                                                 std::to_string(e.count));
+          const auto label = [&] {
+            const auto l = to_int(v);
+            if (!l)
+              throw GeometryIoError(path, cur.where(),
+                                    "label " + std::to_string(v) + " of " + e.name + " " + std::to_string(r) +
+                                        " is not a whole number in int range");
+            return *l;
+          };
           if (is_vertex) {
-            if (pi == ix) mesh.vertices[r].x() = static_cast<float>(v);
-            else if (pi == iy) mesh.vertices[r].y() = static_cast<float>(v);
-            else if (pi == iz) mesh.vertices[r].z() = static_cast<float>(v);
-            else if (pi == inx) mesh.normals[r].x() = static_cast<float>(v);
-            else if (pi == iny) mesh.normals[r].y() = static_cast<float>(v);
-            else if (pi == inz) mesh.normals[r].z() = static_cast<float>(v);
-            else if (pi == ilabel) mesh.vertex_labels[r] = static_cast<int>(v);
+            if (pi == ix) mesh.vertices[r].x() = to_float(v);
+            else if (pi == iy) mesh.vertices[r].y() = to_float(v);
+            else if (pi == iz) mesh.vertices[r].z() = to_float(v);
+            else if (pi == inx) mesh.normals[r].x() = to_float(v);
+            else if (pi == iny) mesh.normals[r].y() = to_float(v);
+            else if (pi == inz) mesh.normals[r].z() = to_float(v);
+            else if (pi == ilabel) mesh.vertex_labels[r] = label();
           } else if (is_face && pi == ilabel) {
-            face_label = static_cast<int>(v);
+            face_label = label();
           }
         }
       }

@@ -74,8 +74,17 @@ RangeImage read_pgm16(const std::filesystem::path& file, std::uint16_t no_measur
   if (maxval < 256 || maxval > 65535)
     throw InputError(file, 0, 0, "PGM maxval = " + std::to_string(maxval) +
                                      ". Violated constraint: 256 <= maxval <= 65535 (a 16-bit range image)");
+  // The header's size is only a claim: refuse one the file cannot hold before allocating for it.
+  const std::size_t need = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 2;
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(file, ec);
+  const auto offset = in.tellg();
+  if (!ec && offset >= 0 && file_size - static_cast<std::uintmax_t>(offset) < need)
+    throw InputError(file, 0, 0, "truncated: " + std::to_string(width) + " x " + std::to_string(height) +
+                                     " 16-bit pixels need " + std::to_string(need) + " bytes, found " +
+                                     std::to_string(file_size - static_cast<std::uintmax_t>(offset)));
   RangeImage image(static_cast<std::size_t>(width), static_cast<std::size_t>(height), no_measurement);
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 2);
+  std::vector<unsigned char> bytes(need);
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   if (static_cast<std::size_t>(in.gcount()) != bytes.size())
     throw InputError(file, 0, 0, "truncated: " + std::to_string(width) + " x " + std::to_string(height) +

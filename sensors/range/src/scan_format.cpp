@@ -163,7 +163,15 @@ Scan read_scan(const std::filesystem::path& dir) {
   Scan scan;
   scan.scene = doc.text(root, "scene", std::string{});
   scan.seed = static_cast<std::uint64_t>(doc.number(root, "seed", 0.0, {0, 1.8446744073709552e19}));
-  if (root["seed"].IsDefined()) scan.seed = root["seed"].as<std::uint64_t>();
+  if (root["seed"].IsDefined()) {
+    // Seeds use all 64 bits, beyond a double's 53: read the digits themselves.
+    try {
+      scan.seed = root["seed"].as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      doc.fail(root["seed"], "seed = " + root["seed"].Scalar() +
+                                 ". Violated constraint: seed is a whole number 0..18446744073709551615 written in digits");
+    }
+  }
   scan.profile_rate = doc.number(root, "profile_rate", 500.0, {1e-3, 1e7});
   scan.calibration = load_calibration_file(dir / doc.text(root, "calibration", std::nullopt));
   if (root["ground_truth"].IsDefined()) {
