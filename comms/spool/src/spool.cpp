@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 
@@ -99,8 +100,9 @@ std::string verify(const std::vector<std::uint8_t>& bytes, std::uint64_t expecte
 
 bool parse_sequence(const std::string& stem, std::uint64_t& sequence) {
   if (stem.size() != 20 || stem.find_first_not_of("0123456789") != std::string::npos) return false;
-  sequence = std::stoull(stem);
-  return true;
+  // Twenty digits can exceed 2^64 - 1: such a name is no record of ours (stoull would throw).
+  const auto [end, ec] = std::from_chars(stem.data(), stem.data() + stem.size(), sequence);
+  return ec == std::errc() && end == stem.data() + stem.size();
 }
 
 }  // namespace

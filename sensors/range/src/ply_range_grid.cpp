@@ -3,6 +3,7 @@
 #include "sfc/range/input_error.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <bit>
 #include <cctype>
 #include <cmath>
@@ -317,11 +318,17 @@ RangeGridScan read_ply_range_grid(const std::filesystem::path& file) {
           const double value = reader.read(p.type, e, i);
           if (is_vertex)
             for (int c = 0; c < 3; ++c)
-              if (static_cast<int>(k) == xyz[c]) v[c] = static_cast<float>(value);
+              if (static_cast<int>(k) == xyz[c])  // beyond float's range: +-inf, as IEEE rounding gives, without UB
+                v[c] = value > FLT_MAX ? INFINITY : value < -FLT_MAX ? -INFINITY : static_cast<float>(value);
           continue;
         }
         const double count = reader.read(p.count_type, e, i);
         if (count < 0) throw InputError(file, 0, 0, entry_name(e, i) + " (" + reader.where() + ") has a negative list length");
+        // Every item takes at least a byte: a longer list (an ascii "inf" too) cannot be in the file.
+        if (count > static_cast<double>(reader.remaining_bytes()))
+          throw InputError(file, 0, 0, entry_name(e, i) + " (" + reader.where() + ") has a list length of " +
+                                           std::to_string(count) + ", more than the " +
+                                           std::to_string(reader.remaining_bytes()) + " bytes left in the file");
         if (is_grid && count > 1)
           throw InputError(file, 0, 0, entry_name(e, i) + " (" + reader.where() + ") lists " +
                                            std::to_string(static_cast<long long>(count)) +

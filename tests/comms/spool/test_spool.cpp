@@ -62,6 +62,22 @@ TEST(Spool, RestartKeepsRecordsAndNeverReusesASequenceNumber) {
   EXPECT_EQ(s.recovery().corrupt_records_removed, 0U);
 }
 
+// Found by fuzzing (tests/fuzz/regressions/spool): a 20-digit name past 2^64 - 1 made opening the
+// spool throw std::out_of_range from stoull; it is no record of ours and is left alone.
+TEST(Spool, ANameBeyondSixtyFourBitsIsNotARecord) {
+  test::TempDirectory dir("sfc-spool-bigname");
+  {
+    spool::Spool s({.directory = dir.path()});
+    s.append(payload(1));
+  }
+  std::ofstream(dir.path() / "99999999999999999999.rec") << "not a record";
+  spool::Spool s({.directory = dir.path()});
+  EXPECT_EQ(s.pending(), (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(s.next_sequence(), 2U);
+  EXPECT_EQ(s.recovery().corrupt_records_removed, 0U);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "99999999999999999999.rec"));
+}
+
 TEST(Spool, TornTailRecordIsDetectedAndDroppedEarlierRecordsKept) {
   test::TempDirectory dir("sfc-spool-torn");
   {
