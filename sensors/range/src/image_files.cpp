@@ -78,11 +78,12 @@ RangeImage read_pgm16(const std::filesystem::path& file, std::uint16_t no_measur
   const std::size_t need = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 2;
   std::error_code ec;
   const auto file_size = std::filesystem::file_size(file, ec);
-  const auto offset = in.tellg();
-  if (!ec && offset >= 0 && file_size - static_cast<std::uintmax_t>(offset) < need)
+  const auto offset = in.tellg();  // -1 when the header ran into the end of the file: nothing is left
+  const std::uintmax_t left = ec ? need : offset >= 0 ? file_size - static_cast<std::uintmax_t>(offset) : 0;
+  if (left < need)
     throw InputError(file, 0, 0, "truncated: " + std::to_string(width) + " x " + std::to_string(height) +
                                      " 16-bit pixels need " + std::to_string(need) + " bytes, found " +
-                                     std::to_string(file_size - static_cast<std::uintmax_t>(offset)));
+                                     std::to_string(left));
   RangeImage image(static_cast<std::size_t>(width), static_cast<std::size_t>(height), no_measurement);
   std::vector<unsigned char> bytes(need);
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
