@@ -289,7 +289,9 @@ TriangleMesh read_ply(const std::filesystem::path& path, const std::string& byte
             if (pi == iindices) {
               if (!(v >= 0 && v < static_cast<double>(vertex_el->count)))  // NaN included
                 throw GeometryIoError(path, cur.where(),
-                                      "face " + std::to_string(r) + " refers to vertex " + std::to_string((long long)v) +
+                                      "face " + std::to_string(r) + " refers to vertex " +
+                                          (v == std::floor(v) && std::abs(v) < 1e18 ? std::to_string(static_cast<long long>(v))
+                                                                                   : std::to_string(v)) +
                                           "; valid indices: 0.." + std::to_string(static_cast<long long>(vertex_el->count) - 1));
               polygon.push_back(static_cast<int>(v));
             }
