@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cfloat>
 #include <bit>
 #include <cctype>
 #include <cmath>
@@ -368,14 +369,21 @@ RangeGridScan read_ply_range_grid(const std::filesystem::path& file) {
         const Property& p = e.properties[k];
         if (!p.is_list) {
           const double value = reader.read(p.type, e, i);
+          // Beyond float's range: +-inf, as IEEE rounding gives, without UB.
+          const float narrowed = value > FLT_MAX ? INFINITY : value < -FLT_MAX ? -INFINITY : static_cast<float>(value);
           for (int c = 0; c < 3; ++c) {
-            if (is_vertex && static_cast<int>(k) == xyz[c]) v[c] = static_cast<float>(value);
-            if (camera_has_view && static_cast<int>(k) == view[c]) viewpoint[c] = static_cast<float>(value);
+            if (is_vertex && static_cast<int>(k) == xyz[c]) v[c] = narrowed;
+            if (camera_has_view && static_cast<int>(k) == view[c]) viewpoint[c] = narrowed;
           }
           continue;
         }
         const double count = reader.read(p.count_type, e, i);
         if (count < 0) throw InputError(file, 0, 0, entry_name(e, i) + " (" + reader.where() + ") has a negative list length");
+        // Every item takes at least a byte: a longer list (an ascii "inf" too) cannot be in the file.
+        if (count > static_cast<double>(reader.remaining_bytes()))
+          throw InputError(file, 0, 0, entry_name(e, i) + " (" + reader.where() + ") has a list length of " +
+                                           std::to_string(count) + ", more than the " +
+                                           std::to_string(reader.remaining_bytes()) + " bytes left in the file");
         if (is_grid && count > 1)
           throw InputError(file, 0, 0, entry_name(e, i) + " (" + reader.where() + ") lists " +
                                            std::to_string(static_cast<long long>(count)) +
