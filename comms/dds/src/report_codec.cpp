@@ -15,8 +15,9 @@ static_assert(std::endian::native == std::endian::little,
               "encode_report writes CDR_LE by copying native values: a big-endian host needs byte swaps there");
 
 // Bytes of one part on the wire, whatever the XCDR version: label 4, codes 30, 2 padding (the
-// residual's floats align to 4; every part starts 4-aligned), residual 16, point_count 4.
-constexpr std::size_t kPartBytes = 56;
+// residual's floats align to 4; every part starts 4-aligned), residual 16, point_count 4,
+// primitive 4, seen_fraction 4, area_m2 4, prior_mask 4.
+constexpr std::size_t kPartBytes = 72;
 
 // Characters a C-string reader sees: the idlc path wrote c_str(), which ends at the first NUL.
 std::size_t c_length(std::string_view s) {
@@ -59,6 +60,12 @@ void put_array(Out& out, const std::array<V, N>& a) {
 }
 
 template <class Out>
+void put_pose(Out& out, const idl::Pose& p) {
+  put_array(out, p.position);
+  put_array(out, p.orientation);
+}
+
+template <class Out>
 void put_string(Out& out, std::string_view s) {
   const std::size_t n = c_length(s);
   put(out, static_cast<std::uint32_t>(n + 1));
@@ -78,8 +85,7 @@ void layout(const idl::SuperquadricReport& r, std::uint32_t part_count, Out& out
   put_string(out, r.pass.pass_id);
   put(out, r.pass.pass_index);
   put(out, r.pass.speed_m_per_s);
-  put_array(out, r.sensor_pose.position);
-  put_array(out, r.sensor_pose.orientation);
+  put_pose(out, r.sensor_pose);
   put_array(out, r.quantization.origin);
   put_array(out, r.quantization.step);
   put(out, part_count);
@@ -92,10 +98,22 @@ void layout(const idl::SuperquadricReport& r, std::uint32_t part_count, Out& out
     put(out, p.residual.p95_m);
     put(out, p.residual.inlier_fraction);
     put(out, p.point_count);
+    put(out, static_cast<std::int32_t>(p.primitive));
+    put(out, p.seen_fraction);
+    put(out, p.area_m2);
+    put(out, p.prior_mask);
   }
   put(out, r.unexplained_point_count);
   put(out, static_cast<std::uint32_t>(r.unexplained_points_draco.size()));
   out.bytes(r.unexplained_points_draco.data(), r.unexplained_points_draco.size(), 1);
+  const idl::InspectionInfo& i = r.inspection;
+  put(out, i.inspection_id);
+  put(out, i.pass_count);
+  put(out, static_cast<std::uint8_t>(i.final_model ? 1 : 0));
+  put(out, i.coverage);
+  put(out, i.registration_rms_m);
+  put(out, i.seen_area_m2);
+  put_pose(out, i.vehicle_frame);
 }
 
 std::size_t padded(std::size_t body) { return (body + 3) & ~std::size_t{3}; }
@@ -199,6 +217,18 @@ class SampleReader {
     pos_ += sizeof(V) * N;
     if (swap_)
       for (auto& v : a) v = byteswap(v);
+  }
+
+  void get_pose(idl::Pose& into, const char* position_field, const char* orientation_field) {
+    get_array(into.position, position_field);
+    get_array(into.orientation, orientation_field);
+  }
+
+  // An IDL boolean: one octet, 0 or 1 (Cyclone's idlc reader drops a sample with any other value).
+  bool get_boolean(const char* field) {
+    const auto v = get<std::uint8_t>(field);
+    if (v > 1) fail(field, pos_ - 1, std::to_string(v), "a boolean is 0 (false) or 1 (true)");
+    return v == 1;
   }
 
   void get_string(std::string& into, const char* field) {
@@ -340,8 +370,7 @@ void decode_report(const unsigned char* sample, std::size_t size, idl::Superquad
   in.get_string(r.pass.pass_id, "pass.pass_id");
   r.pass.pass_index = in.get<std::uint32_t>("pass.pass_index");
   r.pass.speed_m_per_s = in.get<float>("pass.speed_m_per_s");
-  in.get_array(r.sensor_pose.position, "sensor_pose.position");
-  in.get_array(r.sensor_pose.orientation, "sensor_pose.orientation");
+  in.get_pose(r.sensor_pose, "sensor_pose.position", "sensor_pose.orientation");
   in.get_array(r.quantization.origin, "quantization.origin");
   in.get_array(r.quantization.step, "quantization.step");
   const std::uint32_t part_count = in.get<std::uint32_t>("part_count");
@@ -366,6 +395,10 @@ void decode_report(const unsigned char* sample, std::size_t size, idl::Superquad
     p.residual.p95_m = in.get<float>("residual.p95_m");
     p.residual.inlier_fraction = in.get<float>("residual.inlier_fraction");
     p.point_count = in.get<std::uint32_t>("point_count");
+    p.primitive = static_cast<idl::PartPrimitive>(in.get<std::int32_t>("primitive"));   // range: idl::validate
+    p.seen_fraction = in.get<float>("seen_fraction");
+    p.area_m2 = in.get<float>("area_m2");
+    p.prior_mask = in.get<std::uint32_t>("prior_mask");
   }
   in.in_part(-1);
   if (in.xcdr2() && in.pos() != parts_end)
@@ -375,6 +408,14 @@ void decode_report(const unsigned char* sample, std::size_t size, idl::Superquad
   r.unexplained_point_count = in.get<std::uint32_t>("unexplained_point_count");
   const std::uint32_t n_bytes = in.get_length("length(unexplained_points_draco)", 1);
   in.get_bytes(r.unexplained_points_draco, n_bytes, "unexplained_points_draco");
+  idl::InspectionInfo& i = r.inspection;
+  i.inspection_id = in.get<std::uint64_t>("inspection.inspection_id");
+  i.pass_count = in.get<std::uint32_t>("inspection.pass_count");
+  i.final_model = in.get_boolean("inspection.final_model");
+  i.coverage = in.get<float>("inspection.coverage");
+  i.registration_rms_m = in.get<float>("inspection.registration_rms_m");
+  i.seen_area_m2 = in.get<float>("inspection.seen_area_m2");
+  in.get_pose(i.vehicle_frame, "inspection.vehicle_frame.position", "inspection.vehicle_frame.orientation");
   if (part_count != r.parts.size()) {
     // Worded as idl::from_wire words it for the idlc path.
     std::ostringstream msg;

@@ -10,7 +10,14 @@ namespace sfc::idl {
 namespace {
 
 constexpr std::uint8_t kMagic[4] = {'S', 'F', 'C', 'R'};
-constexpr std::uint16_t kVersion = 1;
+// 2 appended the parts' primitive and details and the report's inspection; 1 (records spooled
+// before) is still read, its new fields at their defaults.
+constexpr std::uint16_t kVersion = 2;
+constexpr std::uint16_t kOldestVersion = 1;
+
+std::uint16_t version_of(std::span<const std::uint8_t> bytes) {
+  return static_cast<std::uint16_t>(bytes[4] | (bytes[5] << 8));
+}
 
 class Out {
  public:
@@ -31,6 +38,7 @@ class Out {
   void i64(std::int64_t v) { unsigned_le(static_cast<std::uint64_t>(v)); }
   void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
   void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+  void boolean(bool v) { bytes_.push_back(v ? 1 : 0); }
   void str(const std::string& s) {
     u32(static_cast<std::uint32_t>(s.size()));
     bytes_.insert(bytes_.end(), s.begin(), s.end());
@@ -57,8 +65,10 @@ class In {
       fail("type tag", std::to_string(static_cast<int>(tag)),
            "== " + std::to_string(static_cast<int>(expected)));
     }
+    version_ = version_of(bytes);
     pos_ = 8;
   }
+  std::uint16_t version() const { return version_; }
   template <class U>
   U unsigned_le(const char* field) {
     need(sizeof(U), field);
@@ -74,6 +84,11 @@ class In {
   std::int64_t i64(const char* f) { return static_cast<std::int64_t>(u64(f)); }
   float f32(const char* f) { return std::bit_cast<float>(u32(f)); }
   double f64(const char* f) { return std::bit_cast<double>(u64(f)); }
+  bool boolean(const char* f) {
+    const std::uint8_t v = unsigned_le<std::uint8_t>(f);
+    if (v > 1) fail(f, std::to_string(v), "0 (false) or 1 (true)");
+    return v == 1;
+  }
   std::string str(const char* f) {
     const std::uint32_t n = u32(f);
     need(n, f);
@@ -120,6 +135,7 @@ class In {
 
   std::span<const std::uint8_t> bytes_;
   std::size_t pos_ = 0;
+  std::uint16_t version_ = kVersion;
 };
 
 }  // namespace
@@ -129,10 +145,11 @@ TypeTag encoded_type(std::span<const std::uint8_t> bytes) {
     throw MalformedSample("encoded report: header of " + std::to_string(bytes.size()) +
                           " bytes does not start with \"SFCR\". Violated constraint: an sfc::idl::encode() buffer");
   }
-  const std::uint16_t version = static_cast<std::uint16_t>(bytes[4] | (bytes[5] << 8));
-  if (version != kVersion) {
-    throw MalformedSample("encoded report: format version = " + std::to_string(version) +
-                          ". Violated constraint: version == " + std::to_string(kVersion));
+  const std::uint16_t version = version_of(bytes);
+  if (version < kOldestVersion || version > kVersion) {
+    throw MalformedSample("encoded report: format version = " + std::to_string(version) + ". Violated constraint: " +
+                          std::to_string(kOldestVersion) + " <= version <= " + std::to_string(kVersion) +
+                          " (a record of a newer brick version?)");
   }
   const std::uint16_t tag = static_cast<std::uint16_t>(bytes[6] | (bytes[7] << 8));
   if (tag < 1 || tag > 4) {
@@ -163,9 +180,20 @@ std::vector<std::uint8_t> encode(const SuperquadricReport& v) {
     o.f32(p.residual.p95_m);
     o.f32(p.residual.inlier_fraction);
     o.u32(p.point_count);
+    o.i32(static_cast<std::int32_t>(p.primitive));
+    o.f32(p.seen_fraction);
+    o.f32(p.area_m2);
+    o.u32(p.prior_mask);
   }
   o.u32(v.unexplained_point_count);
   o.blob(v.unexplained_points_draco);
+  o.u64(v.inspection.inspection_id);
+  o.u32(v.inspection.pass_count);
+  o.boolean(v.inspection.final_model);
+  o.f32(v.inspection.coverage);
+  o.f32(v.inspection.registration_rms_m);
+  o.f32(v.inspection.seen_area_m2);
+  o.pose(v.inspection.vehicle_frame);
   return o.take();
 }
 
@@ -184,7 +212,8 @@ SuperquadricReport decode<SuperquadricReport>(std::span<const std::uint8_t> byte
   v.sensor_pose = in.pose("sensor_pose");
   for (float& f : v.quantization.origin) f = in.f32("quantization.origin");
   for (float& f : v.quantization.step) f = in.f32("quantization.step");
-  v.parts.resize(in.count("parts", 4 + 2 * kParameterCount + 20));
+  const bool inspections = in.version() >= 2;   // version 1 records carry neither details nor inspection
+  v.parts.resize(in.count("parts", 4 + 2 * kParameterCount + 20 + (inspections ? 16 : 0)));
   for (auto& p : v.parts) {
     p.label = in.u32("parts.label");
     for (std::uint16_t& c : p.codes) c = in.u16("parts.codes");
@@ -193,9 +222,23 @@ SuperquadricReport decode<SuperquadricReport>(std::span<const std::uint8_t> byte
     p.residual.p95_m = in.f32("parts.residual.p95_m");
     p.residual.inlier_fraction = in.f32("parts.residual.inlier_fraction");
     p.point_count = in.u32("parts.point_count");
+    if (!inspections) continue;
+    p.primitive = static_cast<PartPrimitive>(in.i32("parts.primitive"));   // range: validate()
+    p.seen_fraction = in.f32("parts.seen_fraction");
+    p.area_m2 = in.f32("parts.area_m2");
+    p.prior_mask = in.u32("parts.prior_mask");
   }
   v.unexplained_point_count = in.u32("unexplained_point_count");
   v.unexplained_points_draco = in.blob("unexplained_points_draco");
+  if (inspections) {
+    v.inspection.inspection_id = in.u64("inspection.inspection_id");
+    v.inspection.pass_count = in.u32("inspection.pass_count");
+    v.inspection.final_model = in.boolean("inspection.final_model");
+    v.inspection.coverage = in.f32("inspection.coverage");
+    v.inspection.registration_rms_m = in.f32("inspection.registration_rms_m");
+    v.inspection.seen_area_m2 = in.f32("inspection.seen_area_m2");
+    v.inspection.vehicle_frame = in.pose("inspection.vehicle_frame");
+  }
   in.finish();
   validate(v);
   return v;

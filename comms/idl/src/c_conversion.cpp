@@ -88,6 +88,10 @@ const sfc_report_SuperquadricReport* WireSample<SuperquadricReport>::assign(cons
     std::copy(p.codes.begin(), p.codes.end(), w.codes);
     w.residual = {p.residual.mean_m, p.residual.median_m, p.residual.p95_m, p.residual.inlier_fraction};
     w.point_count = p.point_count;
+    w.primitive = static_cast<sfc_report_PartPrimitive>(p.primitive);
+    w.seen_fraction = p.seen_fraction;
+    w.area_m2 = p.area_m2;
+    w.prior_mask = p.prior_mask;
   }
   wire_.brick_id = borrow(v.brick_id);
   wire_.sequence_number = v.sequence_number;
@@ -106,6 +110,13 @@ const sfc_report_SuperquadricReport* WireSample<SuperquadricReport>::assign(cons
   wire_.parts._release = false;
   wire_.unexplained_point_count = v.unexplained_point_count;
   wire_.unexplained_points_draco = borrow(v.unexplained_points_draco);
+  wire_.inspection.inspection_id = v.inspection.inspection_id;
+  wire_.inspection.pass_count = v.inspection.pass_count;
+  wire_.inspection.final_model = v.inspection.final_model;
+  wire_.inspection.coverage = v.inspection.coverage;
+  wire_.inspection.registration_rms_m = v.inspection.registration_rms_m;
+  wire_.inspection.seen_area_m2 = v.inspection.seen_area_m2;
+  wire_.inspection.vehicle_frame = to_wire(v.inspection.vehicle_frame);
   return &wire_;
 }
 
@@ -178,9 +189,26 @@ void copy_from_wire(const sfc_report_SuperquadricReport& w, SuperquadricReport& 
     std::copy(wp.codes, wp.codes + kParameterCount, p.codes.begin());
     p.residual = {wp.residual.mean_m, wp.residual.median_m, wp.residual.p95_m, wp.residual.inlier_fraction};
     p.point_count = wp.point_count;
+    // Any 32-bit value may arrive; the enum's fixed underlying type holds it and validate() names it.
+    p.primitive = static_cast<PartPrimitive>(raw_enum(wp.primitive));
+    p.seen_fraction = wp.seen_fraction;
+    p.area_m2 = wp.area_m2;
+    p.prior_mask = wp.prior_mask;
   }
   v.unexplained_point_count = w.unexplained_point_count;
   copy_into(w.unexplained_points_draco, v.unexplained_points_draco);
+  const auto& wi = w.inspection;
+  v.inspection.inspection_id = wi.inspection_id;
+  v.inspection.pass_count = wi.pass_count;
+  // Read as a byte: a C writer may have stored any value in the bool.
+  std::uint8_t final_model;
+  static_assert(sizeof final_model == sizeof wi.final_model, "IDL boolean is one byte");
+  std::memcpy(&final_model, &wi.final_model, 1);
+  v.inspection.final_model = final_model != 0;
+  v.inspection.coverage = wi.coverage;
+  v.inspection.registration_rms_m = wi.registration_rms_m;
+  v.inspection.seen_area_m2 = wi.seen_area_m2;
+  v.inspection.vehicle_frame = from_wire_pose(wi.vehicle_frame);
 }
 
 void from_wire(const sfc_report_SuperquadricReport& w, SuperquadricReport& v) {
@@ -269,6 +297,14 @@ GeometryBlob from_wire(const sfc_report_GeometryBlob& w) {
   GeometryBlob v;
   from_wire(w, v);
   return v;
+}
+
+const char* to_string(PartPrimitive primitive) {
+  switch (primitive) {
+    case PartPrimitive::superquadric: return "superquadric";
+    case PartPrimitive::planar_patch: return "planar_patch";
+  }
+  return "unknown";
 }
 
 const char* to_string(AlarmLevel level) {

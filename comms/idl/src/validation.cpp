@@ -36,6 +36,13 @@ class Checker {
     if (!std::isfinite(v) || v < 0.0) fail(name_of(field), v, "finite and >= 0");
   }
   template <class Field>
+  void fraction(const Field& field, double v) const {
+    if (!(v >= 0.0 && v <= 1.0)) {
+      const std::string name = name_of(field);
+      fail(name, v, "0 <= " + name.substr(name.rfind('.') + 1) + " <= 1");
+    }
+  }
+  template <class Field>
   void non_empty(const Field& field, const std::string& v) const {
     if (v.empty()) fail(name_of(field), "\"\"", "non-empty");
   }
@@ -78,10 +85,24 @@ void validate(const SuperquadricReport& r) {
     c.finite_non_negative(residual("mean_m"), r.parts[i].residual.mean_m);
     c.finite_non_negative(residual("median_m"), r.parts[i].residual.median_m);
     c.finite_non_negative(residual("p95_m"), r.parts[i].residual.p95_m);
-    const float inliers = r.parts[i].residual.inlier_fraction;
-    if (!(inliers >= 0.0F && inliers <= 1.0F))
-      c.fail(residual("inlier_fraction")(), inliers, "0 <= inlier_fraction <= 1");
+    c.fraction(residual("inlier_fraction"), r.parts[i].residual.inlier_fraction);
+    const SuperquadricPart& p = r.parts[i];
+    auto member = [i](const char* name) { return [=] { return "parts[" + std::to_string(i) + "]." + name; }; };
+    const auto primitive = static_cast<std::int32_t>(p.primitive);
+    if (primitive < 0 || primitive > 1)
+      c.fail(member("primitive")(), primitive, "0 (PRIMITIVE_SUPERQUADRIC) or 1 (PRIMITIVE_PLANAR_PATCH)");
+    c.fraction(member("seen_fraction"), p.seen_fraction);
+    c.finite_non_negative(member("area_m2"), p.area_m2);
+    if (p.prior_mask >> kParameterCount != 0) {
+      std::ostringstream value;
+      value << "0x" << std::hex << p.prior_mask;
+      c.fail(member("prior_mask")(), value.str(), "prior_mask < 0x8000 (one bit per parameter, 15 parameters)");
+    }
   }
+  c.fraction("inspection.coverage", r.inspection.coverage);
+  c.finite_non_negative("inspection.registration_rms_m", r.inspection.registration_rms_m);
+  c.finite_non_negative("inspection.seen_area_m2", r.inspection.seen_area_m2);
+  c.pose("inspection.vehicle_frame", r.inspection.vehicle_frame);
   const bool has_points = r.unexplained_point_count > 0;
   if (has_points != !r.unexplained_points_draco.empty()) {
     std::ostringstream value;

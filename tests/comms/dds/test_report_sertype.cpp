@@ -131,6 +131,18 @@ std::vector<Report> varied_reports() {
     r.unexplained_points_draco.assign(n, static_cast<std::uint8_t>(n));
     v.push_back(r);
   }
+  Report fresh = test::sample_report(20, 2);   // the new fields at their defaults
+  for (auto& p : fresh.parts) p = {p.label, p.codes, p.residual, p.point_count};
+  fresh.inspection = {};
+  v.push_back(fresh);
+  Report extremes = test::sample_report(21, 3);   // every bit of the new fields used
+  extremes.inspection.inspection_id = UINT64_MAX;
+  extremes.inspection.pass_count = UINT32_MAX;
+  extremes.inspection.final_model = false;
+  extremes.parts[1].prior_mask = 0x7FFF;
+  extremes.parts[2].seen_fraction = 1.0F;
+  extremes.parts[2].area_m2 = 3.4e38F;
+  v.push_back(extremes);
   Report big = test::sample_report(99, 500, std::string(300, 'x'));   // large: parts, strings, Draco
   big.unexplained_points_draco.resize(200'000);
   for (std::size_t i = 0; i < big.unexplained_points_draco.size(); ++i)
@@ -324,18 +336,19 @@ TEST_F(SertypeTest, ForgedFieldsAreNamedWithTheirOffsetAndWhatWouldBeValid) {
         << decode_error(b, b.size());
   }
   {
-    // length(parts) follows part_count; find it from the layout of an empty-parts report.
-    const Report r = test::sample_report(8, 2);
-    Report no_parts = r;
-    no_parts.parts.clear();
-    // ... length(parts), unexplained_point_count, length(draco), the Draco bytes, the padding
-    const std::size_t draco = r.unexplained_points_draco.size();
-    const std::size_t pad = (4 - draco % 4) % 4;
-    const std::size_t parts_length_at = dds::detail::encoded_report_size(no_parts) - pad - draco - 3 * 4;
+    // length(parts) follows part_count (both 2 here): the first such pair after the header and
+    // the strings (no earlier u32 field of this report holds 2), 4-aligned in the body.
+    std::size_t parts_length_at = 0;
+    for (std::size_t at = 8; at + 4 <= good.size() && parts_length_at == 0; at += 4) {
+      std::uint32_t previous = 0, here = 0;
+      std::memcpy(&previous, good.data() + at - 4, 4);
+      std::memcpy(&here, good.data() + at, 4);
+      if (previous == 2 && here == 2) parts_length_at = at;
+    }
+    // header 4, brick_id 16, 3 x u64 24, two strings (17 and 11 bytes, then 1 pad), pass index
+    // and speed 8, the pose 56, the table 120, part_count 4
+    ASSERT_EQ(parts_length_at, 4U + 16 + 24 + 17 + 3 + 11 + 1 + 8 + 56 + 120 + 4) << "layout assumption";
     Bytes b = good;
-    std::uint32_t two = 0;
-    std::memcpy(&two, b.data() + parts_length_at, 4);
-    ASSERT_EQ(two, 2U) << "layout assumption";
     put_u32(b, parts_length_at, 0x40000000);
     const std::string error = decode_error(b, b.size());
     EXPECT_NE(error.find("'ranger3d-01' #8"), std::string::npos) << error;
@@ -358,6 +371,44 @@ TEST_F(SertypeTest, ForgedFieldsAreNamedWithTheirOffsetAndWhatWouldBeValid) {
         << decode_error(b, b.size());
   }
   EXPECT_NE(decode_error(good, 3).find("shorter than the 4-byte encapsulation header"), std::string::npos);
+}
+
+TEST_F(SertypeTest, ForgedNewFieldsAreNamed) {
+  const Report r = test::sample_report(9, 2);
+  ASSERT_TRUE(r.inspection.final_model);
+  {
+    // XCDR1: the inspection starts 8-aligned and its pose ends the body (88 bytes, no padding):
+    // inspection_id 8, pass_count 4, final_model 1, padding 3, three floats 12, padding 4, pose 56.
+    Bytes b = idlc_bytes(r);
+    const std::size_t at = b.size() - 88 + 12;
+    ASSERT_EQ(b[at], 1) << "layout assumption";
+    b[at] = 7;
+    const std::string error = decode_error(b, b.size());
+    EXPECT_NE(error.find("'ranger3d-01' #9 (XCDR1 little-endian sample of " + std::to_string(b.size()) +
+                         " bytes): inspection.final_model at offset " + std::to_string(at) +
+                         ": 7. Violated constraint: a boolean is 0 (false) or 1 (true)"),
+              std::string::npos)
+        << error;
+  }
+  {
+    // An unknown primitive is representable: it decodes, and validation names it. (Cyclone's
+    // idlc serializer refuses to write it; sfc::dds::Writer validates before it writes.)
+    Report bad = r;
+    bad.parts[1].primitive = static_cast<idl::PartPrimitive>(9);
+    EXPECT_EQ(ddsi_serdata_from_sample(idlc_, SDK_DATA, idl::WireSample<Report>(bad).get()), nullptr);
+    const Bytes b = our_bytes(bad);
+    ddsi_serdata* d = our_serdata(b, b.size());
+    ASSERT_NE(d, nullptr);
+    Report into;
+    try {
+      dds::detail::read_report(*d, into);
+      ADD_FAILURE() << "read";
+    } catch (const idl::MalformedSample& e) {
+      EXPECT_STREQ(e.what(), "SuperquadricReport 'ranger3d-01' #9: parts[1].primitive = 9. Violated constraint: 0 "
+                             "(PRIMITIVE_SUPERQUADRIC) or 1 (PRIMITIVE_PLANAR_PATCH)");
+    }
+    ddsi_serdata_unref(d);
+  }
 }
 
 // The two kinds of topic for one name in one participant: Cyclone converts between the sertypes

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <string>
+#include <utility>
+
 #include "sample_reports.hpp"
 #include "sfc/idl/byte_encoding.hpp"
 #include "sfc/idl/validation.hpp"
@@ -21,7 +25,8 @@ TEST(IdlByteEncoding, ReportSizeIsHeaderPlusThirtyBytesOfCodesPerPart) {
   // 4 parts x 15 codes x 2 bytes: the parameters themselves are 120 bytes, half of 60 floats.
   const auto four = idl::encode(test::sample_report(1, 4));
   const auto five = idl::encode(test::sample_report(1, 5));
-  EXPECT_EQ(five.size() - four.size(), 4U + 30U + 16U + 4U);
+  // label, codes, residual, point count; primitive, seen fraction, area, prior mask
+  EXPECT_EQ(five.size() - four.size(), 4U + 30U + 16U + 4U + 16U);
 }
 
 TEST(IdlByteEncoding, EveryTruncationIsDetected) {
@@ -32,13 +37,89 @@ TEST(IdlByteEncoding, EveryTruncationIsDetected) {
 }
 
 TEST(IdlByteEncoding, TruncationMessageNamesTheField) {
-  const auto bytes = idl::encode(test::sample_report(9));
+  const auto report = test::sample_report(9);
+  const auto bytes = idl::encode(report);
+  // The inspection's fields follow the Draco bytes: 8 + 4 + 1 + 3 * 4 + 7 * 8 bytes.
+  const std::size_t inspection_bytes = 8 + 4 + 1 + 12 + 56;
+  for (const auto& [cut, field] : {std::pair<std::size_t, const char*>{2, "inspection.vehicle_frame"},
+                                   {inspection_bytes - 8, "inspection.pass_count"},
+                                   {inspection_bytes + 2, "unexplained_points_draco"}}) {
+    try {
+      idl::decode<idl::SuperquadricReport>(std::span(bytes.data(), bytes.size() - cut));
+      ADD_FAILURE() << "decoded without " << cut << " bytes";
+    } catch (const idl::MalformedSample& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("bytes left for ") + field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The spool's bytes of test::sample_report(7, 2) as the version-1 encoder (before parts had a
+// primitive and details and reports an inspection) wrote them, kept as it wrote them.
+const char* const kVersion1Report =
+    "53464352010001000b00000072616e67657233642d30310700000000000000ef"
+    "0300000000000007002a36fe9c97170c00000076656869636c652d5859313206"
+    "000000706173732d37070000000000003f9a9999999999b93f9a9999999999c9"
+    "bf333333333333d33f0000000000000000000000000000f03f00000000000000"
+    "000000000000000000000080bf666666bfcdcc4cbf333333bf9a9919bf000000"
+    "bfccccccbe9a9999becccc4cbec8ccccbd00000000d0cccc3dd0cc4c3e9c9999"
+    "3ecccccc3e17b7d13817b7513951499d3917b7d1396e12033a51491d3a348037"
+    "3a17b7513afaed6b3a6e12833ae02d903a51499d3ac364aa3a3480b73aa69bc4"
+    "3a02000000010000000000110022003300440055006600770088009900aa00bb"
+    "00cc00dd00ee006f12033ba69bc43aa69bc43bec51783f8813000002000000e8"
+    "03f9030a041b042c043d044e045f04700481049204a304b404c504d6046f1283"
+    "3ba69bc43aa69bc43bec51783f891300000300000007000000445241434f0202";
+
+std::vector<std::uint8_t> from_hex(const std::string& hex) {
+  std::vector<std::uint8_t> bytes(hex.size() / 2);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(std::stoul(hex.substr(2 * i, 2), nullptr, 16));
+  return bytes;
+}
+
+TEST(IdlByteEncoding, Version1RecordsDecodeWithTheNewFieldsAtTheirDefaults) {
+  const auto old = from_hex(kVersion1Report);
+  ASSERT_EQ(old.size(), 384U);
+  auto expected = test::sample_report(7, 2);
+  for (auto& p : expected.parts) {
+    p.primitive = idl::PartPrimitive::superquadric;
+    p.seen_fraction = p.area_m2 = 0.0F;
+    p.prior_mask = 0;
+  }
+  expected.inspection = {};   // a version-1 report was never provisional: final_model is true
+  ASSERT_TRUE(expected.inspection.final_model);
+  EXPECT_EQ(idl::decode<idl::SuperquadricReport>(old), expected);
+  // Every truncation of an old record is still an error, as for a new one.
+  for (std::size_t n = 0; n < old.size(); ++n)
+    EXPECT_THROW(idl::decode<idl::SuperquadricReport>(std::span(old.data(), n)), idl::MalformedSample) << n;
+  // Re-encoded, it is a version-2 record.
+  const auto again = idl::encode(expected);
+  EXPECT_EQ(again[4], 2);
+  EXPECT_EQ(idl::decode<idl::SuperquadricReport>(again), expected);
+}
+
+TEST(IdlByteEncoding, ARecordOfANewerFormatIsRefusedNamingItsVersion) {
+  auto bytes = idl::encode(test::sample_report(3));
+  bytes[4] = 3;
   try {
-    idl::decode<idl::SuperquadricReport>(std::span(bytes.data(), bytes.size() - 2));
+    idl::decode<idl::SuperquadricReport>(bytes);
     FAIL();
   } catch (const idl::MalformedSample& e) {
-    EXPECT_NE(std::string(e.what()).find("unexplained_points_draco"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+    EXPECT_STREQ(e.what(), "encoded report: format version = 3. Violated constraint: 1 <= version <= 2 (a record of a "
+                           "newer brick version?)");
+  }
+}
+
+TEST(IdlByteEncoding, ABooleanOtherThanZeroOrOneIsRefused) {
+  const auto report = test::sample_report(3);
+  auto bytes = idl::encode(report);
+  const std::size_t final_model_at = bytes.size() - (1 + 12 + 56);
+  ASSERT_EQ(bytes[final_model_at], 1);
+  bytes[final_model_at] = 2;
+  try {
+    idl::decode<idl::SuperquadricReport>(bytes);
+    FAIL();
+  } catch (const idl::MalformedSample& e) {
+    EXPECT_STREQ(e.what(), "encoded report: inspection.final_model = 2. Violated constraint: 0 (false) or 1 (true)");
   }
 }
 
@@ -90,6 +171,53 @@ TEST(IdlValidation, MessagesNameFieldValueAndConstraint) {
   report.brick_id.clear();
   EXPECT_THROW(idl::validate(report), idl::MalformedSample);
   EXPECT_NO_THROW(idl::validate(test::sample_report(4)));
+
+  // The parts' details and the inspection (names, values and constraints spelt out).
+  auto message = [](const idl::SuperquadricReport& r) {
+    try {
+      idl::validate(r);
+    } catch (const idl::MalformedSample& e) {
+      return std::string(e.what());
+    }
+    return std::string("valid");
+  };
+  const std::string prefix = "SuperquadricReport 'ranger3d-01' #4: ";
+  report = test::sample_report(4);
+  report.parts[2].primitive = static_cast<idl::PartPrimitive>(2);
+  EXPECT_EQ(message(report), prefix + "parts[2].primitive = 2. Violated constraint: 0 (PRIMITIVE_SUPERQUADRIC) or 1 "
+                                      "(PRIMITIVE_PLANAR_PATCH)");
+  report = test::sample_report(4);
+  report.parts[1].seen_fraction = 1.25F;
+  EXPECT_EQ(message(report), prefix + "parts[1].seen_fraction = 1.25. Violated constraint: 0 <= seen_fraction <= 1");
+  report = test::sample_report(4);
+  report.parts[0].area_m2 = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(message(report), prefix + "parts[0].area_m2 = nan. Violated constraint: finite and >= 0");
+  report = test::sample_report(4);
+  report.parts[3].prior_mask = 0x8000;
+  EXPECT_EQ(message(report), prefix + "parts[3].prior_mask = 0x8000. Violated constraint: prior_mask < 0x8000 (one bit "
+                                      "per parameter, 15 parameters)");
+  report = test::sample_report(4);
+  report.inspection.coverage = -0.5F;
+  EXPECT_EQ(message(report), prefix + "inspection.coverage = -0.5. Violated constraint: 0 <= coverage <= 1");
+  report = test::sample_report(4);
+  report.inspection.registration_rms_m = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(message(report), prefix + "inspection.registration_rms_m = inf. Violated constraint: finite and >= 0");
+  report = test::sample_report(4);
+  report.inspection.seen_area_m2 = -1.0F;
+  EXPECT_EQ(message(report), prefix + "inspection.seen_area_m2 = -1. Violated constraint: finite and >= 0");
+  report = test::sample_report(4);
+  report.inspection.vehicle_frame.orientation = {0.0, 0.0, 0.0, 0.0};
+  EXPECT_EQ(message(report), prefix + "|inspection.vehicle_frame.orientation| = 0. Violated constraint: |q| == 1 within 1e-3");
+  report = test::sample_report(4);
+  report.inspection.vehicle_frame.position[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(message(report), prefix + "inspection.vehicle_frame.position[1] = nan. Violated constraint: finite");
+  // The edges of the ranges are valid.
+  report = test::sample_report(4);
+  report.parts[0].seen_fraction = 1.0F;
+  report.parts[1].seen_fraction = 0.0F;
+  report.parts[0].prior_mask = 0x7FFF;
+  report.inspection.coverage = 1.0F;
+  EXPECT_EQ(message(report), "valid");
 
   auto blob = test::sample_blob(1);
   blob.kind = idl::GeometryKind::point_cloud;

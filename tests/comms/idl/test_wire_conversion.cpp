@@ -56,6 +56,36 @@ TEST(IdlWireConversion, UnknownEnumValueIsRejected) {
   }
 }
 
+TEST(IdlWireConversion, UnknownPrimitiveIsRejectedWithItsPart) {
+  const auto report = test::sample_report(6, 3);
+  const idl::WireSample<idl::SuperquadricReport> wire(report);
+  sfc_report_SuperquadricReport bad = *wire.get();
+  std::vector<sfc_report_SuperquadricPart> parts(bad.parts._buffer, bad.parts._buffer + bad.parts._length);
+  const std::int32_t raw = -1;
+  std::memcpy(&parts[2].primitive, &raw, sizeof raw);
+  bad.parts._buffer = parts.data();
+  try {
+    idl::from_wire(bad);
+    FAIL();
+  } catch (const idl::MalformedSample& e) {
+    EXPECT_STREQ(e.what(), "SuperquadricReport 'ranger3d-01' #6: parts[2].primitive = -1. Violated constraint: "
+                           "0 (PRIMITIVE_SUPERQUADRIC) or 1 (PRIMITIVE_PLANAR_PATCH)");
+  }
+}
+
+TEST(IdlWireConversion, TheInspectionTravelsInTheGeneratedStruct) {
+  const auto report = test::sample_report(8, 2);
+  const idl::WireSample<idl::SuperquadricReport> wire(report);
+  EXPECT_EQ(wire.get()->inspection.inspection_id, report.inspection.inspection_id);
+  EXPECT_EQ(wire.get()->inspection.pass_count, 3U);
+  EXPECT_FALSE(wire.get()->inspection.final_model);   // sample_report: even sequence numbers are provisional
+  EXPECT_EQ(wire.get()->inspection.vehicle_frame.position[0], 1.25);
+  EXPECT_EQ(wire.get()->parts._buffer[0].primitive, sfc_report_PRIMITIVE_PLANAR_PATCH);
+  EXPECT_EQ(wire.get()->parts._buffer[0].prior_mask, 0x781CU);
+  EXPECT_EQ(wire.get()->parts._buffer[1].seen_fraction, report.parts[1].seen_fraction);
+  EXPECT_EQ(idl::from_wire(*wire.get()), report);
+}
+
 TEST(IdlWireConversion, TopicNamesAreDistinctAndTypeNamesComeFromTheIdl) {
   EXPECT_STREQ(idl::TopicTraits<idl::SuperquadricReport>::descriptor()->m_typename, "sfc::report::SuperquadricReport");
   EXPECT_STREQ(idl::TopicTraits<idl::Alarm>::descriptor()->m_typename, "sfc::report::Alarm");

@@ -25,10 +25,22 @@ inline idl::SuperquadricReport sample_report(std::uint64_t sequence, std::uint32
     for (std::size_t i = 0; i < idl::kParameterCount; ++i) part.codes[i] = static_cast<std::uint16_t>(1000 * p + 17 * i);
     part.residual = {0.002F * static_cast<float>(p + 1), 0.0015F, 0.006F, 0.97F};
     part.point_count = 5000 + p;
+    part.primitive = p % 2 == 0 ? idl::PartPrimitive::planar_patch : idl::PartPrimitive::superquadric;
+    part.seen_fraction = 0.25F + 0.125F * static_cast<float>(p % 6);
+    part.area_m2 = 0.013F * static_cast<float>(p + 1);
+    part.prior_mask = p % 2 == 0 ? 0x781CU : 0U;   // a patch: a3, e1, e2 and the deformations from the prior
     r.parts.push_back(part);
   }
   r.unexplained_point_count = 3;
   r.unexplained_points_draco = {0x44, 0x52, 0x41, 0x43, 0x4f, 0x02, 0x02};
+  r.inspection.inspection_id = 0x0123'4567'89AB'CDEFULL + sequence;   // beyond double's 53 bits
+  r.inspection.pass_count = 3;
+  r.inspection.final_model = sequence % 2 == 1;
+  r.inspection.coverage = 0.87F;
+  r.inspection.registration_rms_m = 0.0012F;
+  r.inspection.seen_area_m2 = 4.75F;
+  r.inspection.vehicle_frame.position = {1.25, -0.5, 0.02};
+  r.inspection.vehicle_frame.orientation = {0.9998, 0.0, 0.0, 0.019998};
   return r;
 }
 

@@ -51,12 +51,34 @@ struct FitResidual {
   bool operator==(const FitResidual&) const = default;
 };
 
+// What a part's parameters describe (a planar patch is a box superquadric spanning a seen sheet).
+// The underlying type is fixed, so a received out-of-range value is representable and
+// validate() names it.
+enum class PartPrimitive : std::int32_t { superquadric = 0, planar_patch = 1 };
+
 struct SuperquadricPart {
   std::uint32_t label = 0;
   std::array<std::uint16_t, kParameterCount> codes{};
   FitResidual residual;
   std::uint32_t point_count = 0;
+  PartPrimitive primitive = PartPrimitive::superquadric;
+  float seen_fraction = 0.0F;   // share of the model surface with data near it, 0..1; 0: not measured
+  float area_m2 = 0.0F;         // area of the measured surface
+  std::uint32_t prior_mask = 0; // bit i: parameter i (Parameters::to_array order) came from a prior
   bool operator==(const SuperquadricPart&) const = default;
+};
+
+// The inspection a report belongs to and the quality of its model (all zero but the flags when
+// the brick sends no model summary, as the per-image chain does).
+struct InspectionInfo {
+  std::uint64_t inspection_id = 0;   // 0: not part of an inspection
+  std::uint32_t pass_count = 0;      // passes integrated into the model
+  bool final_model = true;           // false: a progress report that a later one supersedes
+  float coverage = 0.0F;             // seen share of the undercarriage's footprint, 0..1
+  float registration_rms_m = 0.0F;   // point-to-plane RMS of the registration; 0 with one pass
+  float seen_area_m2 = 0.0F;         // area of the integrated surface
+  Pose vehicle_frame;                // the parts' frame in the brick's frame
+  bool operator==(const InspectionInfo&) const = default;
 };
 
 struct SuperquadricReport {
@@ -70,6 +92,7 @@ struct SuperquadricReport {
   std::vector<SuperquadricPart> parts;
   std::uint32_t unexplained_point_count = 0;
   std::vector<std::uint8_t> unexplained_points_draco;   // empty when no points are sent
+  InspectionInfo inspection;
   bool operator==(const SuperquadricReport&) const = default;
 };
 
@@ -127,6 +150,7 @@ struct GeometryBlob {
   bool operator==(const GeometryBlob&) const = default;
 };
 
+const char* to_string(PartPrimitive primitive);   // "superquadric", "planar_patch"
 const char* to_string(AlarmLevel level);
 const char* to_string(ModuleState state);
 const char* to_string(GeometryKind kind);
