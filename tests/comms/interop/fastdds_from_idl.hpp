@@ -46,10 +46,23 @@ inline fr::SuperquadricReport to_fastdds(const idl::SuperquadricReport& r) {
     residual.inlier_fraction(p.residual.inlier_fraction);
     part.residual(residual);
     part.point_count(p.point_count);
+    part.primitive(static_cast<fr::PartPrimitive>(p.primitive));   // the enumerators are declared in the same order
+    part.seen_fraction(p.seen_fraction);
+    part.area_m2(p.area_m2);
+    part.prior_mask(p.prior_mask);
     out.parts().push_back(part);
   }
   out.unexplained_point_count(r.unexplained_point_count);
   out.unexplained_points_draco(r.unexplained_points_draco);
+  fr::InspectionInfo inspection;
+  inspection.inspection_id(r.inspection.inspection_id);
+  inspection.pass_count(r.inspection.pass_count);
+  inspection.final_model(r.inspection.final_model);
+  inspection.coverage(r.inspection.coverage);
+  inspection.registration_rms_m(r.inspection.registration_rms_m);
+  inspection.seen_area_m2(r.inspection.seen_area_m2);
+  inspection.vehicle_frame(to_fastdds(r.inspection.vehicle_frame));
+  out.inspection(inspection);
   return out;
 }
 

@@ -69,6 +69,11 @@ inline idl::SuperquadricReport report_from_json(const json& j) {
     part.residual = {float_from_json(res.at("mean_m")), float_from_json(res.at("median_m")),
                      float_from_json(res.at("p95_m")), float_from_json(res.at("inlier_fraction"))};
     part.point_count = p.at("point_count").get<std::uint32_t>();
+    static const char* const primitives[] = {"PRIMITIVE_SUPERQUADRIC", "PRIMITIVE_PLANAR_PATCH"};
+    part.primitive = static_cast<idl::PartPrimitive>(enum_from_json(p.at("primitive"), "primitive", primitives));
+    part.seen_fraction = float_from_json(p.at("seen_fraction"));
+    part.area_m2 = float_from_json(p.at("area_m2"));
+    part.prior_mask = p.at("prior_mask").get<std::uint32_t>();
     r.parts.push_back(part);
   }
   // The value type has no part_count of its own (it is parts.size() on the wire): check it here.
@@ -77,6 +82,14 @@ inline idl::SuperquadricReport report_from_json(const json& j) {
                              " parts arrived");
   r.unexplained_point_count = j.at("unexplained_point_count").get<std::uint32_t>();
   r.unexplained_points_draco = bytes_from_json(j.at("unexplained_points_draco"));
+  const json& inspection = j.at("inspection");
+  r.inspection.inspection_id = inspection.at("inspection_id").get<std::uint64_t>();
+  r.inspection.pass_count = inspection.at("pass_count").get<std::uint32_t>();
+  r.inspection.final_model = inspection.at("final_model").get<bool>();
+  r.inspection.coverage = float_from_json(inspection.at("coverage"));
+  r.inspection.registration_rms_m = float_from_json(inspection.at("registration_rms_m"));
+  r.inspection.seen_area_m2 = float_from_json(inspection.at("seen_area_m2"));
+  r.inspection.vehicle_frame = pose_from_json(inspection.at("vehicle_frame"));
   return r;
 }
 

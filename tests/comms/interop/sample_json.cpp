@@ -20,6 +20,7 @@ const char* const kAlarmLevels[] = {"ALARM_INFO", "ALARM_WARNING", "ALARM_ALARM"
 const char* const kModuleStates[] = {"MODULE_LOADED",  "MODULE_CONFIGURED", "MODULE_RUNNING",
                                      "MODULE_STOPPED", "MODULE_FAILED",     "MODULE_RESTARTING"};
 const char* const kGeometryKinds[] = {"GEOMETRY_POINT_CLOUD", "GEOMETRY_MESH"};
+const char* const kPartPrimitives[] = {"PRIMITIVE_SUPERQUADRIC", "PRIMITIVE_PLANAR_PATCH"};
 
 json pose(const r::Pose& p) { return {{"position", p.position()}, {"orientation", p.orientation()}}; }
 
@@ -32,7 +33,21 @@ json part(const r::SuperquadricPart& p) {
             {"median_m", res.median_m()},
             {"p95_m", res.p95_m()},
             {"inlier_fraction", res.inlier_fraction()}}},
-          {"point_count", p.point_count()}};
+          {"point_count", p.point_count()},
+          {"primitive", enum_name(static_cast<std::uint32_t>(p.primitive()), kPartPrimitives)},
+          {"seen_fraction", p.seen_fraction()},
+          {"area_m2", p.area_m2()},
+          {"prior_mask", p.prior_mask()}};
+}
+
+json inspection(const r::InspectionInfo& i) {
+  return {{"inspection_id", i.inspection_id()},
+          {"pass_count", i.pass_count()},
+          {"final_model", i.final_model()},
+          {"coverage", i.coverage()},
+          {"registration_rms_m", i.registration_rms_m()},
+          {"seen_area_m2", i.seen_area_m2()},
+          {"vehicle_frame", pose(i.vehicle_frame())}};
 }
 
 json module(const r::ModuleHealth& m) {
@@ -79,7 +94,8 @@ json to_json(const r::SuperquadricReport& report) {
           {"part_count", report.part_count()},
           {"parts", std::move(parts)},
           {"unexplained_point_count", report.unexplained_point_count()},
-          {"unexplained_points_draco", bytes_to_json(report.unexplained_points_draco())}};
+          {"unexplained_points_draco", bytes_to_json(report.unexplained_points_draco())},
+          {"inspection", inspection(report.inspection())}};
 }
 
 json to_json(const r::Alarm& alarm) {

@@ -93,6 +93,10 @@ inline SentSamples sent_samples() {
   small.sensor_pose.orientation = {0.5, 0.5, -0.5, 0.5};
   small.unexplained_point_count = 300;
   small.unexplained_points_draco = compress::encode_points(box_points(300, 1));
+  small.inspection.final_model = true;             // a final model: the flag set...
+  small.inspection.coverage = 0.1F;                // ...and floats that are not short decimals
+  small.inspection.registration_rms_m = 0.0013F;
+  small.parts[1].seen_fraction = 0.3F;
   s.reports.push_back(small);
 
   idl::SuperquadricReport none = test::sample_report(2, 1);
@@ -100,6 +104,8 @@ inline SentSamples sent_samples() {
   none.unexplained_point_count = 0;         // no points: an empty sequence<octet>
   none.unexplained_points_draco.clear();
   none.pass = {"", "", 0, 0.0F};
+  none.inspection = {};                             // no inspection: the per-image chain's report
+  none.parts[0] = {none.parts[0].label, none.parts[0].codes, none.parts[0].residual, none.parts[0].point_count};
   s.reports.push_back(none);
 
   // Another brick, long running: a sequence number double cannot hold, and 20,000 points (tens of
@@ -109,6 +115,9 @@ inline SentSamples sent_samples() {
   large.scan_id = 18'446'744'073'709'551'615ULL;
   large.unexplained_point_count = 20000;
   large.unexplained_points_draco = compress::encode_points(box_points(20000, 2), {.position_bits = 11});
+  large.inspection.inspection_id = 18'446'744'073'709'551'557ULL;   // the largest 64-bit prime
+  large.inspection.final_model = false;             // a progress report after a pass
+  large.inspection.pass_count = 2;
   s.reports.push_back(large);
 
   s.hidden = test::sample_report(100, 2);

@@ -71,10 +71,21 @@ void expect_same(const idl::SuperquadricReport& got, const idl::SuperquadricRepo
     EXPECT_EQ(got.parts[p].residual.p95_m, sent.parts[p].residual.p95_m);
     EXPECT_EQ(got.parts[p].residual.inlier_fraction, sent.parts[p].residual.inlier_fraction);
     EXPECT_EQ(got.parts[p].point_count, sent.parts[p].point_count);
+    EXPECT_EQ(got.parts[p].primitive, sent.parts[p].primitive);
+    EXPECT_EQ(got.parts[p].seen_fraction, sent.parts[p].seen_fraction);
+    EXPECT_EQ(got.parts[p].area_m2, sent.parts[p].area_m2);
+    EXPECT_EQ(got.parts[p].prior_mask, sent.parts[p].prior_mask);
   }
   EXPECT_EQ(got.unexplained_point_count, sent.unexplained_point_count);
   EXPECT_TRUE(got.unexplained_points_draco == sent.unexplained_points_draco)
       << got.unexplained_points_draco.size() << " bytes received, " << sent.unexplained_points_draco.size() << " sent";
+  EXPECT_EQ(got.inspection.inspection_id, sent.inspection.inspection_id);
+  EXPECT_EQ(got.inspection.pass_count, sent.inspection.pass_count);
+  EXPECT_EQ(got.inspection.final_model, sent.inspection.final_model);
+  EXPECT_EQ(got.inspection.coverage, sent.inspection.coverage);
+  EXPECT_EQ(got.inspection.registration_rms_m, sent.inspection.registration_rms_m);
+  EXPECT_EQ(got.inspection.seen_area_m2, sent.inspection.seen_area_m2);
+  EXPECT_EQ(got.inspection.vehicle_frame, sent.inspection.vehicle_frame);
   EXPECT_TRUE(got == sent);   // and nothing the field list above forgot
 }
 
