@@ -10,9 +10,12 @@
 #include "dds_take.hpp"
 #include "dds_test_environment.hpp"
 #include "sample_reports.hpp"
+#include "sfc/idl/byte_encoding.hpp"
 #include "sfc/idl/validation.hpp"
+#include "sfc/spool/spool.hpp"
 #include "sfc/uplink/uplink.hpp"
 #include "temp_directory.hpp"
+#include "version1_records.hpp"
 
 using namespace sfc;
 using namespace std::chrono_literals;
@@ -247,4 +250,45 @@ TEST_F(UplinkTest, ASubscriberThatLeavesWithinTheHoldLeavesItsRecordsToTheNextOn
   EXPECT_EQ(got, (std::vector<std::uint64_t>{1, 2, 3, 3, 4, 4}));
   up.flush(2s);
   EXPECT_EQ(up.status().pending_reports, 0U);
+}
+
+// An upgrade: the spool holds what the previous version stored (format 1), what a newer version
+// stored (a downgrade), and a payload that is no report at all. The old record is replayed with
+// the new fields at their defaults; the others are each skipped with an error naming the record
+// and why, and leave the spool; the uplink keeps going.
+TEST_F(UplinkTest, RecordsOfThePreviousVersionAreReplayedAndUnreadableOnesSkippedWithAClearError) {
+  const auto o = options();
+  {
+    spool::Spool stored({.directory = o.spool_directory / "reports", .durable = false});
+    stored.append(7, test::version1_report_record());   // sample_report(7, 2), as version 1 stored it
+    auto newer = idl::encode(test::sample_report(8));
+    newer[4] = 3;                                          // format version 3
+    stored.append(8, newer);
+    const std::vector<std::uint8_t> junk = {'n', 'o', 't', ' ', 'a', ' ', 'r', 'e', 'p', 'o', 'r', 't'};
+    stored.append(9, junk);
+    stored.append(10, idl::encode(test::sample_report(10)));
+  }
+  uplink::Uplink up(o, log.sink());
+  EXPECT_EQ(up.status().pending_reports, 4U);
+  dds::Topic<Report> topic(participant);
+  dds::Reader<Report> reader(participant, topic, {"operator"});
+  ASSERT_TRUE(reader.wait_for_writers(1, 5s));
+  up.service();
+  const auto got = test::take_at_least(reader, 2);
+  ASSERT_EQ(got.size(), 2U);
+  ASSERT_TRUE(got[0].value && got[1].value) << got[0].error << got[1].error;
+  EXPECT_EQ(*got[0].value, test::version1_report());
+  EXPECT_EQ(*got[1].value, test::sample_report(10));
+  const std::string where = (o.spool_directory / "reports").string();
+  EXPECT_TRUE(log.contains("reports record 8 in " + where + " is unreadable and is dropped: encoded report: format "
+                           "version = 3. Violated constraint: 1 <= version <= 2 (a record of a newer brick version?)"))
+      << testing::PrintToString(log.lines);
+  EXPECT_TRUE(log.contains("reports record 9 in " + where + " is unreadable and is dropped: encoded report: header of 12 "
+                           "bytes does not start with \"SFCR\""))
+      << testing::PrintToString(log.lines);
+  EXPECT_TRUE(log.contains("2 stored record(s) written again")) << testing::PrintToString(log.lines);
+  up.flush(2s);
+  EXPECT_EQ(up.status().pending_reports, 0U);   // 7 and 10 acknowledged, 8 and 9 dropped
+  // Later reports carry on after the highest stored number.
+  EXPECT_EQ(up.publish(test::sample_report(0)), 11U);
 }
