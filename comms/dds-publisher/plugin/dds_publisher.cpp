@@ -1,7 +1,8 @@
 // dds-publisher: the brick's uplink as a comms plugin. Superquadric sets become compact reports
-// (quantized parameters, residuals, Draco points that no part explains), alarm and health frames
-// become their DDS samples, meshes become geometry blobs; each goes to the partitions its route
-// names, through the disk spool (sfc::uplink does the work; this file maps frames onto it).
+// (quantized parameters, residuals, the inspection and the model's quality, Draco points that no
+// part explains), alarm and health frames become their DDS samples, meshes become geometry blobs;
+// each goes to the partitions its route names, through the disk spool (sfc::uplink does the work;
+// this file maps frames onto it).
 #include <deque>
 
 #include "sfc/idl/validation.hpp"
@@ -66,7 +67,11 @@ class DdsPublisher : public sfc::Module {
 
   void stop() override {
     if (!uplink_) return;
-    flush_pending();
+    try {
+      flush_pending();
+    } catch (const std::exception& e) {   // as in process(): the set is dropped, the uplink closes cleanly
+      host().error(std::string("not published: ") + e.what());
+    }
     uplink_->flush(options_.ack_timeout);
     const auto s = uplink_->status();
     host().info("uplink closed: " + std::to_string(s.written) + " samples written, " + std::to_string(s.replayed) +
@@ -78,7 +83,8 @@ class DdsPublisher : public sfc::Module {
 
  private:
   static sfc::uplink::FrameOrigin origin(const sfc::Frame& f) {
-    return {std::string(f.brick_id()), f.frame_id(), f.timestamp_ns(), f.pose()};
+    return {std::string(f.brick_id()), f.frame_id(), f.timestamp_ns(), f.pose(),
+            f.inspection_id(), f.pass_index(), f.inspection_flags()};
   }
   static std::span<const sfc_module_health> modules(const sfc::Frame& f) { return f.health().modules(); }
 
@@ -93,13 +99,17 @@ class DdsPublisher : public sfc::Module {
       publish_report(in);
       return;
     }
+    host().debug("the set of scan " + std::to_string(in.frame_id()) + " waits for its mesh");
     pending_ = in;
   }
 
+  // Taken out before it is published: a set that cannot be published is dropped once, not retried
+  // on every later frame.
   void flush_pending() {
     if (!pending_) return;
-    publish_report(pending_);
+    const sfc::Frame set = pending_;
     pending_ = {};
+    publish_report(set);
   }
 
   const sfc::Frame* find_mesh(uint64_t frame_id) const {
@@ -109,7 +119,8 @@ class DdsPublisher : public sfc::Module {
   }
 
   void publish_report(const sfc::Frame& in) {
-    auto parts = in.superquadric_set().parts();
+    const auto set = in.superquadric_set();
+    const auto parts = set.parts();
     sfc::uplink::UnexplainedPoints unexplained;
     // The labeled mesh the parts were fitted to, when it is wired: its vertices no part took.
     if (const sfc::Frame* mesh_frame = find_mesh(in.frame_id())) {
@@ -121,10 +132,14 @@ class DdsPublisher : public sfc::Module {
                   std::to_string(recent_parts_.size()) + " on input 'parts': the report carries no unexplained points");
     }
     auto report = sfc::uplink::build_report(origin(in), parts, {options_.vehicle_id, options_.speed_m_per_s},
-                                            std::move(unexplained));
+                                            std::move(unexplained), {set.details(), set.summary()});
+    const bool final_model = report.inspection.final_model;
+    const auto inspection = report.inspection.inspection_id;
     const auto seq = uplink_->publish(std::move(report));
     host().debug("report " + std::to_string(seq) + ": scan " + std::to_string(in.frame_id()) + ", " +
-                 std::to_string(parts.size()) + " parts");
+                 std::to_string(parts.size()) + " parts" +
+                 (inspection != 0 ? ", inspection " + std::to_string(inspection) + (final_model ? " (final)" : " (provisional)")
+                                  : std::string()));
   }
 
   void remember_parts(const sfc::Frame& in) {

@@ -36,14 +36,19 @@ idl::Pose to_idl(const sfc_pose& pose) {
 }
 
 idl::SuperquadricReport build_report(const FrameOrigin& origin, std::span<const sfc_superquadric_part> parts,
-                                     const PassMetadata& pass, UnexplainedPoints unexplained) {
+                                     const PassMetadata& pass, UnexplainedPoints unexplained,
+                                     const ModelTrailers& trailers) {
   idl::SuperquadricReport r;
   r.brick_id = origin.brick_id;
   r.scan_id = origin.scan_id;
   r.time_ns = origin.time_ns;
   r.pass.vehicle_id = pass.vehicle_id;
+  r.pass.pass_index = origin.pass_index;
   r.pass.speed_m_per_s = pass.speed_m_per_s;
   r.sensor_pose = to_idl(origin.pose);
+  if (!trailers.details.empty() && trailers.details.size() != parts.size())
+    throw std::invalid_argument(std::to_string(trailers.details.size()) + " part details for " +
+                                std::to_string(parts.size()) + " parts; a set carries one detail per part or none");
 
   std::vector<compress::ParameterVector> values(parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -63,10 +68,34 @@ idl::SuperquadricReport build_report(const FrameOrigin& origin, std::span<const 
     part.residual = {static_cast<float>(parts[i].residual_mean), static_cast<float>(parts[i].residual_median),
                      static_cast<float>(parts[i].residual_p95),
                      static_cast<float>(std::clamp(parts[i].inlier_fraction, 0.0, 1.0))};
+    switch (parts[i].primitive) {
+      case SFC_PRIMITIVE_SUPERQUADRIC: part.primitive = idl::PartPrimitive::superquadric; break;
+      case SFC_PRIMITIVE_PLANAR_PATCH: part.primitive = idl::PartPrimitive::planar_patch; break;
+      default:
+        throw std::invalid_argument("part " + std::to_string(i) + " (label " + std::to_string(parts[i].label) +
+                                    ") has primitive " + std::to_string(parts[i].primitive) +
+                                    "; valid: 0 (SFC_PRIMITIVE_SUPERQUADRIC) or 1 (SFC_PRIMITIVE_PLANAR_PATCH)");
+    }
+    if (!trailers.details.empty()) {
+      const sfc_part_detail& d = trailers.details[i];
+      // Out of range or not finite: refused by validation, which names the field.
+      part.seen_fraction = static_cast<float>(d.seen_fraction);
+      part.area_m2 = static_cast<float>(d.area_m2);
+      part.prior_mask = d.prior_mask;
+    }
     r.parts.push_back(part);
   }
   r.unexplained_point_count = unexplained.count;
   r.unexplained_points_draco = std::move(unexplained.draco);
+  r.inspection.inspection_id = origin.inspection_id;
+  r.inspection.final_model = (origin.inspection_flags & SFC_PROVISIONAL) == 0;
+  if (const sfc_model_summary* s = trailers.summary) {
+    r.inspection.pass_count = s->passes;
+    r.inspection.coverage = static_cast<float>(s->coverage);
+    r.inspection.registration_rms_m = static_cast<float>(s->registration_rms);
+    r.inspection.seen_area_m2 = static_cast<float>(s->seen_area_m2);
+    r.inspection.vehicle_frame = to_idl(s->vehicle_frame);
+  }
   return r;
 }
 

@@ -7,6 +7,7 @@
 
 #include "sfc/compress/draco_codec.hpp"
 #include "sfc/compress/parameter_quantization.hpp"
+#include "sfc/idl/validation.hpp"
 #include "sfc/uplink/report_builder.hpp"
 
 using namespace sfc;
@@ -53,6 +54,88 @@ TEST(UplinkReportBuilder, QuantizedParametersComeBackWithinTheBoundTheReportCarr
   // Translation x spans 3.7 m over 65535 steps: the bound is under 30 µm.
   EXPECT_LT(table.error_bound(8), 30e-6);
   EXPECT_EQ(r.unexplained_point_count, 0U);
+}
+
+// A vehicle model's set (ABI 1.2): the inspection from the header, the parts' primitive and
+// details and the model summary from the trailers.
+TEST(UplinkReportBuilder, TheInspectionAndTheModelTrailersTravelInTheReport) {
+  std::vector<sfc_superquadric_part> parts{part(3, -1.2), part(7, 0.4)};
+  parts[0].primitive = SFC_PRIMITIVE_PLANAR_PATCH;
+  const std::vector<sfc_part_detail> details{{0.98, 1.75, 0x781C, 0}, {0.47, 0.0312, 0, 0}};
+  sfc_model_summary summary{};
+  summary.coverage = 0.91;
+  summary.registration_rms = 0.0014;
+  summary.seen_area_m2 = 5.5;
+  summary.passes = 3;
+  summary.unexplained_points = 1234;
+  summary.vehicle_frame = {{2.0, -0.25, 0.3}, {0.0, 0.0, 0.0, 1.0}};
+  auto o = origin();
+  o.inspection_id = 0xFEDC'BA98'7654'3210ULL;
+  o.pass_index = 2;
+  o.inspection_flags = SFC_ENDS_PASS | SFC_ENDS_INSPECTION;
+  const auto r = uplink::build_report(o, parts, {"car-1", 0.5F}, {}, {details, &summary});
+  EXPECT_EQ(r.pass.pass_index, 2U);
+  EXPECT_EQ(r.inspection.inspection_id, 0xFEDC'BA98'7654'3210ULL);
+  EXPECT_TRUE(r.inspection.final_model);
+  EXPECT_EQ(r.inspection.pass_count, 3U);
+  EXPECT_FLOAT_EQ(r.inspection.coverage, 0.91F);
+  EXPECT_FLOAT_EQ(r.inspection.registration_rms_m, 0.0014F);
+  EXPECT_FLOAT_EQ(r.inspection.seen_area_m2, 5.5F);
+  EXPECT_EQ(r.inspection.vehicle_frame.position, (std::array<double, 3>{2.0, -0.25, 0.3}));
+  EXPECT_EQ(r.inspection.vehicle_frame.orientation, (std::array<double, 4>{0.0, 0.0, 0.0, 1.0}));
+  ASSERT_EQ(r.parts.size(), 2U);
+  EXPECT_EQ(r.parts[0].primitive, idl::PartPrimitive::planar_patch);
+  EXPECT_EQ(r.parts[1].primitive, idl::PartPrimitive::superquadric);
+  EXPECT_FLOAT_EQ(r.parts[0].seen_fraction, 0.98F);
+  EXPECT_FLOAT_EQ(r.parts[1].seen_fraction, 0.47F);
+  EXPECT_FLOAT_EQ(r.parts[0].area_m2, 1.75F);
+  EXPECT_EQ(r.parts[0].prior_mask, 0x781CU);
+  EXPECT_EQ(r.parts[1].prior_mask, 0U);
+  EXPECT_NO_THROW(idl::validate(r));
+
+  // The same model after a pass: published alike, marked provisional.
+  o.inspection_flags = SFC_PROVISIONAL;
+  o.pass_index = 0;
+  const auto progress = uplink::build_report(o, parts, {}, {}, {details, &summary});
+  EXPECT_FALSE(progress.inspection.final_model);
+  EXPECT_EQ(progress.pass.pass_index, 0U);
+}
+
+TEST(UplinkReportBuilder, WithoutTrailersTheReportCarriesZerosAsThePerImageChainSendsThem) {
+  auto o = origin();
+  o.inspection_id = 77;   // copied by the host from the image the parts were fitted to
+  o.pass_index = 1;
+  o.inspection_flags = SFC_ENDS_PASS;
+  const auto r = uplink::build_report(o, std::vector{part(3, 0.0)}, {}, {});
+  EXPECT_EQ(r.pass.pass_index, 1U);
+  EXPECT_EQ(r.inspection.inspection_id, 77U);
+  EXPECT_TRUE(r.inspection.final_model);
+  EXPECT_EQ(r.inspection.pass_count, 0U);
+  EXPECT_EQ(r.inspection.coverage, 0.0F);
+  EXPECT_EQ(r.inspection.vehicle_frame, idl::Pose{});
+  EXPECT_EQ(r.parts[0].primitive, idl::PartPrimitive::superquadric);   // what a 1.0/1.1 fitter's zero means
+  EXPECT_EQ(r.parts[0].seen_fraction, 0.0F);
+  EXPECT_EQ(r.parts[0].prior_mask, 0U);
+  EXPECT_NO_THROW(idl::validate(r));
+}
+
+TEST(UplinkReportBuilder, RefusesAnUnknownPrimitiveAndDetailsThatAreNotOnePerPart) {
+  auto bad = part(4, 0.0);
+  bad.primitive = 5;
+  try {
+    uplink::build_report(origin(), std::vector{part(3, 0.0), bad}, {}, {});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "part 1 (label 4) has primitive 5; valid: 0 (SFC_PRIMITIVE_SUPERQUADRIC) or 1 "
+                           "(SFC_PRIMITIVE_PLANAR_PATCH)");
+  }
+  const std::vector<sfc_part_detail> one{{0.5, 1.0, 0, 0}};
+  EXPECT_THROW(uplink::build_report(origin(), std::vector{part(3, 0.0), part(4, 1.0)}, {}, {}, {one, nullptr}),
+               std::invalid_argument);
+  // A detail out of range is built as sent and refused by validation, naming the field.
+  const std::vector<sfc_part_detail> wrong{{1.5, 1.0, 0, 0}};
+  const auto r = uplink::build_report(origin(), std::vector{part(3, 0.0)}, {}, {}, {wrong, nullptr});
+  EXPECT_THROW(idl::validate(r), idl::MalformedSample);
 }
 
 TEST(UplinkReportBuilder, RefusesANegativeLabelAndANonFiniteParameter) {
