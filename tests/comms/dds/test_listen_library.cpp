@@ -4,10 +4,12 @@
 #include <nlohmann/json.hpp>
 
 #include "sfc/idl/c_conversion.hpp"
+#include "sfc/listen/printing.hpp"
 #include "sfc/listen/reconstruction.hpp"
 #include "sfc/listen/render.hpp"
 #include "sfc/listen/scene_files.hpp"
 #include "sfc/listen/sequence_tracker.hpp"
+#include "sample_reports.hpp"
 #include "superquadric_reports.hpp"
 #include "temp_directory.hpp"
 
@@ -155,4 +157,123 @@ TEST(ListenSceneFiles, GltfPartsAreDracoMeshesThatDecodeToTheirAccessors) {
     EXPECT_FALSE(draco["accessors"][primitive["indices"].get<std::size_t>()].contains("bufferView"));
   }
   EXPECT_EQ(draco["meshes"].back()["primitives"][0]["mode"], 0);   // the points stay a plain POINTS primitive
+}
+
+namespace {
+
+// A floor-pan sheet (1.6 x 0.9 m, 2 mm thick, turned 0.3 rad about z) at z = 0 and a pipe along x
+// 12 cm under it, as a vehicle report has them (z up, the scanner below).
+idl::SuperquadricReport sheet_and_pipe(bool with_pipe) {
+  std::vector<compress::ParameterVector> values = {
+      {0.8, 0.45, 0.001, 0.1, 0.1, 0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
+  if (with_pipe) values.push_back({0.04, 0.04, 0.6, 0.2, 1.0, 0.0, 1.5707963, 0.0, 0.1, 0.0, -0.12, 0.0, 0.0, 0.0, 0.0});
+  const auto q = compress::quantize(values);
+  idl::SuperquadricReport r;
+  r.brick_id = "ranger3d-01";
+  r.quantization.origin = q.table.origin;
+  r.quantization.step = q.table.step;
+  for (std::size_t p = 0; p < values.size(); ++p) {
+    idl::SuperquadricPart part;
+    part.label = static_cast<std::uint32_t>(p + 1);
+    part.codes = q.codes[p];
+    part.primitive = p == 0 ? idl::PartPrimitive::planar_patch : idl::PartPrimitive::superquadric;
+    r.parts.push_back(part);
+  }
+  return r;
+}
+
+bool bluish(const std::array<std::uint8_t, 3>& c) { return c != listen::kBackground && c[2] > c[0]; }
+bool reddish(const std::array<std::uint8_t, 3>& c) { return c != listen::kBackground && c[0] > c[2]; }
+
+}  // namespace
+
+TEST(ListenReconstruction, APlanarPatchIsTheThinBoxItsParametersDescribe) {
+  const auto scene = listen::reconstruct(sheet_and_pipe(false), 24);
+  ASSERT_EQ(scene.parts.size(), 1U);
+  EXPECT_EQ(scene.parts[0].primitive, idl::PartPrimitive::planar_patch);
+  // In the sheet's own frame (turned back by 0.3 rad) its vertices span 2 a1 x 2 a2 x 2 a3.
+  const Eigen::Matrix3d back = Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (const auto& v : scene.parts[0].mesh.vertices) {
+    const Eigen::Vector3d local = back * v;
+    lo = lo.cwiseMin(local);
+    hi = hi.cwiseMax(local);
+  }
+  EXPECT_NEAR(hi.x() - lo.x(), 1.6, 1e-4);
+  EXPECT_NEAR(hi.y() - lo.y(), 0.9, 1e-4);
+  EXPECT_NEAR(hi.z() - lo.z(), 0.002, 1e-5);
+  // A box, not a pillow: the surface is the two faces of the sheet, corners rounded by epsilon 0.1.
+  EXPECT_NEAR(superquadric::area(scene.parts[0].mesh), 2 * 1.6 * 0.9, 0.05 * 2 * 1.6 * 0.9);
+}
+
+TEST(ListenRender, TheWholeModelIsSeenFromBelowLikeTheScannerSeesIt) {
+  // The sheet alone: its lower face fills its footprint, foreshortened by the 20 degree tilt.
+  const listen::RenderOptions options;
+  const auto sheet = listen::reconstruct(sheet_and_pipe(false), 24);
+  const auto image = listen::render(sheet, options);
+  EXPECT_EQ(image.width, 1200);
+  std::size_t filled = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) filled += bluish(image.pixel(x, y));
+  // The camera fits the projected extent to 90 % of the picture (render.cpp): the same scale here.
+  const Eigen::Vector3d forward = Eigen::Vector3d(options.view_direction[0], options.view_direction[1],
+                                                  options.view_direction[2]).normalized();
+  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized(), up = right.cross(forward);
+  EXPECT_NEAR(right.x(), 1.0, 1e-9) << "x, the vehicle's long axis, runs across the picture";
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const auto& v : sheet.parts[0].mesh.vertices) {
+    x0 = std::min(x0, v.dot(right)), x1 = std::max(x1, v.dot(right));
+    y0 = std::min(y0, v.dot(up)), y1 = std::max(y1, v.dot(up));
+  }
+  const double scale = 0.9 * std::min(options.width / (x1 - x0), options.height / (y1 - y0));
+  const double expected = 1.6 * 0.9 * std::abs(forward.z()) * scale * scale;
+  EXPECT_NEAR(static_cast<double>(filled), expected, 0.04 * expected);
+
+  // With the pipe under it: from below the pipe is in front of the sheet; from above it is hidden.
+  const auto both = listen::reconstruct(sheet_and_pipe(true), 24);
+  const auto below = listen::render(both, options);
+  listen::RenderOptions above = options;
+  for (double& d : above.view_direction) d = -d;
+  const auto from_above = listen::render(both, above);
+  std::size_t pipe_below = 0, pipe_above = 0, sheet_below = 0;
+  for (int y = 0; y < below.height; ++y)
+    for (int x = 0; x < below.width; ++x) {
+      pipe_below += reddish(below.pixel(x, y));
+      sheet_below += bluish(below.pixel(x, y));
+      pipe_above += reddish(from_above.pixel(x, y));
+    }
+  EXPECT_GT(pipe_below, 5000U);
+  EXPECT_GT(sheet_below, 50000U);
+  // From above only the two ends of the pipe stick out past the sheet (1.2 m long, the sheet's
+  // footprint covers most of it).
+  EXPECT_LT(pipe_above, pipe_below / 2);
+}
+
+TEST(ListenPrinting, AReportSaysItsInspectionAndEachPartItsPrimitiveAndSeenFraction) {
+  const auto report = test::sample_report(7, 2);   // final, 3 passes, a patch and a superquadric
+  const std::string text = listen::format_report(report, listen::part_parameters(report), 1.0, false);
+  EXPECT_NE(text.find("inspection 81985529216486902 final after pass 7"), std::string::npos) << text;
+  EXPECT_NE(text.find("3 passes  coverage 87.0 %  registration rms 1.20 mm"), std::string::npos) << text;
+  EXPECT_NE(text.find("part 1 planar patch seen 25 %: size"), std::string::npos) << text;
+  EXPECT_NE(text.find("part 2 superquadric seen 38 %: size"), std::string::npos) << text;
+  const auto progress = test::sample_report(8, 1);
+  EXPECT_NE(listen::format_report(progress, listen::part_parameters(progress), 1.0, false).find(" provisional after pass 7"),
+            std::string::npos);
+  // Without an inspection (the per-image chain): neither the inspection nor a seen fraction.
+  auto plain = test::sample_report(9, 1);
+  plain.inspection = {};
+  plain.parts[0].seen_fraction = 0.0F;
+  const std::string plain_text = listen::format_report(plain, listen::part_parameters(plain), 1.0, false);
+  EXPECT_EQ(plain_text.find("inspection"), std::string::npos) << plain_text;
+  EXPECT_EQ(plain_text.find("coverage"), std::string::npos) << plain_text;
+  EXPECT_NE(plain_text.find("part 1 planar patch: size"), std::string::npos) << plain_text;
+
+  const auto json = nlohmann::json::parse(listen::format_report(report, listen::part_parameters(report), 1.0, true));
+  EXPECT_EQ(json["inspection"]["inspection_id"].get<std::uint64_t>(), report.inspection.inspection_id);
+  EXPECT_EQ(json["inspection"]["final_model"], true);
+  EXPECT_EQ(json["inspection"]["pass_count"], 3);
+  EXPECT_EQ(json["parts"][0]["primitive"], "planar_patch");
+  EXPECT_EQ(json["parts"][1]["primitive"], "superquadric");
+  EXPECT_FLOAT_EQ(json["parts"][1]["seen_fraction"].get<float>(), 0.375F);
+  EXPECT_EQ(json["parts"][0]["prior_mask"], 0x781C);
 }

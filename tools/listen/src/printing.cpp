@@ -37,8 +37,13 @@ std::string format_report(const idl::SuperquadricReport& r, const std::vector<co
                        {"residual", {{"mean_m", r.parts[p].residual.mean_m}, {"median_m", r.parts[p].residual.median_m},
                                      {"p95_m", r.parts[p].residual.p95_m},
                                      {"inlier_fraction", r.parts[p].residual.inlier_fraction}}},
-                       {"point_count", r.parts[p].point_count}});
+                       {"point_count", r.parts[p].point_count},
+                       {"primitive", idl::to_string(r.parts[p].primitive)},
+                       {"seen_fraction", r.parts[p].seen_fraction},
+                       {"area_m2", r.parts[p].area_m2},
+                       {"prior_mask", r.parts[p].prior_mask}});
     }
+    const auto& i = r.inspection;
     const nlohmann::json doc = {
         {"type", "report"}, {"brick_id", r.brick_id}, {"sequence", r.sequence_number}, {"scan_id", r.scan_id},
         {"time_ns", r.time_ns}, {"latency_ms", latency_ms}, {"age_ms", age_ms(r.time_ns)},
@@ -46,18 +51,37 @@ std::string format_report(const idl::SuperquadricReport& r, const std::vector<co
                   {"speed_m_per_s", r.pass.speed_m_per_s}}},
         {"sensor_pose", {{"position", r.sensor_pose.position}, {"orientation", r.sensor_pose.orientation}}},
         {"parts", parts}, {"unexplained_point_count", r.unexplained_point_count},
-        {"unexplained_points_draco_bytes", r.unexplained_points_draco.size()}};
+        {"unexplained_points_draco_bytes", r.unexplained_points_draco.size()},
+        {"inspection", {{"inspection_id", i.inspection_id}, {"pass_count", i.pass_count}, {"final_model", i.final_model},
+                        {"coverage", i.coverage}, {"registration_rms_m", i.registration_rms_m},
+                        {"seen_area_m2", i.seen_area_m2},
+                        {"vehicle_frame", {{"position", i.vehicle_frame.position},
+                                           {"orientation", i.vehicle_frame.orientation}}}}}};
     return doc.dump() + "\n";
   }
   std::ostringstream out;
+  const auto& i = r.inspection;
   out << "report " << r.brick_id << " #" << r.sequence_number << "  scan " << r.scan_id;
   if (!r.pass.vehicle_id.empty()) out << "  vehicle " << r.pass.vehicle_id;
+  if (i.inspection_id != 0) {
+    // A progress report is superseded by a later one; the final one is the inspection's model.
+    out << "  inspection " << i.inspection_id << (i.final_model ? " final" : " provisional") << " after pass "
+        << r.pass.pass_index;
+  }
   if (!r.pass.pass_id.empty()) out << "  pass " << r.pass.pass_id;
+  if (i.pass_count > 0) {
+    out << "  " << i.pass_count << (i.pass_count == 1 ? " pass" : " passes") << "  coverage "
+        << fixed(100.0 * i.coverage, 1) << " %  registration rms " << fixed(1000.0 * i.registration_rms_m, 2) << " mm";
+  }
   out << "  " << r.parts.size() << " parts  " << r.unexplained_point_count << " unexplained points"
       << "  latency " << fixed(latency_ms, 1) << " ms  age " << fixed(age_ms(r.time_ns), 0) << " ms\n";
   for (std::size_t p = 0; p < r.parts.size(); ++p) {
     const auto& v = parameters[p];
-    out << "  part " << r.parts[p].label << ": size " << fixed(v[0], 3) << " " << fixed(v[1], 3) << " " << fixed(v[2], 3)
+    out << "  part " << r.parts[p].label << " "
+        << (r.parts[p].primitive == idl::PartPrimitive::planar_patch ? "planar patch" : "superquadric");
+    // 0 is "not measured" (a report of the per-image chain): a fitted part always shows some of itself.
+    if (r.parts[p].seen_fraction > 0.0F) out << " seen " << fixed(100.0 * r.parts[p].seen_fraction, 0) << " %";
+    out << ": size " << fixed(v[0], 3) << " " << fixed(v[1], 3) << " " << fixed(v[2], 3)
         << " m  eps " << fixed(v[3], 2) << " " << fixed(v[4], 2) << "  at (" << fixed(v[8], 3) << ", " << fixed(v[9], 3)
         << ", " << fixed(v[10], 3) << ") m  taper " << fixed(v[11], 2) << " " << fixed(v[12], 2) << "  bend "
         << fixed(v[13], 2) << "/m  residual mean " << fixed(1000.0 * r.parts[p].residual.mean_m, 1) << " mm  p95 "

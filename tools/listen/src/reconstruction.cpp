@@ -52,6 +52,7 @@ Reconstruction reconstruct(const idl::SuperquadricReport& report, int mesh_resol
     }
     PartGeometry part;
     part.label = report.parts[p].label;
+    part.primitive = report.parts[p].primitive;
     part.parameters = v;
     for (std::size_t i = 0; i < compress::kParameterCount; ++i) part.error_bound[i] = table.error_bound(i);
     part.mesh = superquadric::surface_mesh(superquadric::Parameters::from_array(v), mesh_resolution);

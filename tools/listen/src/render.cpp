@@ -129,7 +129,7 @@ Image render(const Reconstruction& scene, const RenderOptions& options) {
     const Eigen::Vector3d q = cam.project(Eigen::Vector3f(p[0], p[1], p[2]).cast<double>());
     const int cx = static_cast<int>(std::floor(q.x())), cy = static_cast<int>(std::floor(q.y()));
     for (int dy = -half; dy <= half; ++dy)
-      for (int dx = -half; dx <= half; ++dx) canvas.plot(cx + dx, cy + dy, q.z(), kPointColour);
+      for (int dx = -half; dx <= half; ++dx) canvas.plot(cx + dx, cy + dy, q.z() - options.point_depth_bias, kPointColour);
   }
   return canvas.take();
 }

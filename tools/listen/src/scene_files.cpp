@@ -152,7 +152,8 @@ void write_gltf(const Reconstruction& scene, const std::filesystem::path& path, 
 
   for (std::size_t p = 0; p < scene.parts.size(); ++p) {
     const auto& part = scene.parts[p];
-    const std::string name = "part " + std::to_string(part.label);
+    const std::string name = "part " + std::to_string(part.label) +
+                             (part.primitive == idl::PartPrimitive::planar_patch ? " (planar patch)" : "");
     const auto material = add_material(part_colour(p), name);
     std::optional<json> primitive;
     if (options.draco) primitive = add_draco_primitive(part.mesh, material);

@@ -19,6 +19,7 @@ namespace sfc::listen {
 
 struct PartGeometry {
   std::uint32_t label = 0;
+  idl::PartPrimitive primitive = idl::PartPrimitive::superquadric;   // a planar patch is a thin box
   compress::ParameterVector parameters{};
   compress::ParameterVector error_bound{};   // per parameter, from the report's quantization
   superquadric::SurfaceMesh mesh;

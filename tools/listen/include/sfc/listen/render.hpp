@@ -1,6 +1,8 @@
-// A picture of a report for an analyst who would rather look than read: the parts' meshes,
-// flat-shaded in their part colours, over the unexplained points, seen from an oblique view
-// (orthographic, fitted to the scene), rasterised with a z-buffer and written as PNG (libpng).
+// A picture of a report for an analyst who would rather look than read: the whole model, the
+// parts' meshes flat-shaded in their part colours and the unexplained points, seen from below as
+// the scanner sees the vehicle (orthographic, tilted 20 degrees about the x axis, the vehicle's
+// long axis, so that x runs across the picture and heights show; fitted to the scene),
+// rasterised with a z-buffer and written as PNG (libpng).
 //
 //   sfc::listen::Image image = sfc::listen::render(scene, {.width = 800, .height = 600});
 //   sfc::listen::write_png(image, "out/ranger3d-01-42.png");
@@ -26,11 +28,15 @@ struct Image {
 };
 
 struct RenderOptions {
-  int width = 800;
+  int width = 1200;   // a vehicle is about 2.5 times as long as it is wide
   int height = 600;
-  // Direction the camera looks along, in the report's frame (need not be normalised).
-  std::array<double, 3> view_direction{-0.6, -1.0, -0.8};
+  // Direction the camera looks along, in the report's frame (need not be normalised): up, from
+  // below, 20 degrees off the vertical towards +y.
+  std::array<double, 3> view_direction{0.0, 0.342, 0.940};
   int point_size = 3;   // pixels
+  // Points are drawn this much nearer than they are (m), so that a point on a part's surface, or
+  // within its residual behind it, is not hidden by that surface.
+  double point_depth_bias = 0.005;
 };
 
 inline constexpr std::array<std::uint8_t, 3> kBackground = {28, 30, 36};
