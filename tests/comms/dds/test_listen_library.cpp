@@ -167,18 +167,8 @@ idl::SuperquadricReport sheet_and_pipe(bool with_pipe) {
   std::vector<compress::ParameterVector> values = {
       {0.8, 0.45, 0.001, 0.1, 0.1, 0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
   if (with_pipe) values.push_back({0.04, 0.04, 0.6, 0.2, 1.0, 0.0, 1.5707963, 0.0, 0.1, 0.0, -0.12, 0.0, 0.0, 0.0, 0.0});
-  const auto q = compress::quantize(values);
-  idl::SuperquadricReport r;
-  r.brick_id = "ranger3d-01";
-  r.quantization.origin = q.table.origin;
-  r.quantization.step = q.table.step;
-  for (std::size_t p = 0; p < values.size(); ++p) {
-    idl::SuperquadricPart part;
-    part.label = static_cast<std::uint32_t>(p + 1);
-    part.codes = q.codes[p];
-    part.primitive = p == 0 ? idl::PartPrimitive::planar_patch : idl::PartPrimitive::superquadric;
-    r.parts.push_back(part);
-  }
+  idl::SuperquadricReport r = test::report_of_parts(values);
+  r.parts[0].primitive = idl::PartPrimitive::planar_patch;
   return r;
 }
 

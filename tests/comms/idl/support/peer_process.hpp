@@ -93,6 +93,15 @@ class PeerProcess {
     if (stdin_ >= 0) close(stdin_);
     stdin_ = -1;
   }
+  // False once it has exited (then exit_status() returns at once).
+  bool running() {
+    if (pid_ <= 0) return false;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) != pid_) return true;
+    status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    pid_ = 0;
+    return false;
+  }
   // Waits for it to exit: its exit code, or 128 + signal.
   int exit_status() {
     if (pid_ > 0) {

@@ -28,13 +28,10 @@ inline std::vector<compress::Point> loose_points(std::size_t n) {
   return points;
 }
 
-inline idl::SuperquadricReport superquadric_report(std::uint64_t sequence, std::size_t points = 200) {
+// A report of `parts` (labels 1, 2, ...), quantized as a brick quantizes them.
+inline idl::SuperquadricReport report_of_parts(const std::vector<compress::ParameterVector>& parts) {
   idl::SuperquadricReport r;
   r.brick_id = "ranger3d-01";
-  r.sequence_number = sequence;
-  r.scan_id = sequence;
-  r.time_ns = 1;
-  const auto parts = exhaust_parts();
   const auto q = compress::quantize(parts);
   r.quantization.origin = q.table.origin;
   r.quantization.step = q.table.step;
@@ -46,6 +43,14 @@ inline idl::SuperquadricReport superquadric_report(std::uint64_t sequence, std::
     part.point_count = 1000;
     r.parts.push_back(part);
   }
+  return r;
+}
+
+inline idl::SuperquadricReport superquadric_report(std::uint64_t sequence, std::size_t points = 200) {
+  idl::SuperquadricReport r = report_of_parts(exhaust_parts());
+  r.sequence_number = sequence;
+  r.scan_id = sequence;
+  r.time_ns = 1;
   if (points > 0) {
     r.unexplained_point_count = static_cast<std::uint32_t>(points);
     r.unexplained_points_draco = compress::encode_points(loose_points(points));
