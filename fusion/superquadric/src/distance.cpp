@@ -1,5 +1,6 @@
 #include "sfc/superquadric/distance.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "point_tree.hpp"
@@ -56,8 +57,13 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
 
 }  // namespace
 
-double mean_distance_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh) {
-  if (points.empty() || mesh.triangles.empty()) return HUGE_VAL;
+std::vector<double> distances_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh) {
+  std::vector<double> out;
+  if (mesh.triangles.empty()) {
+    out.assign(points.size(), HUGE_VAL);
+    return out;
+  }
+  out.reserve(points.size());
   // Candidate triangles: those around the nearest few vertices (exact for a fine, even mesh).
   std::vector<std::vector<int>> around(mesh.vertices.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
@@ -66,7 +72,6 @@ double mean_distance_to_mesh(std::span<const Eigen::Vector3d> points, const Surf
   PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   constexpr int kNear = 6;
-  double sum = 0;
   for (const auto& p : points) {
     unsigned idx[kNear];
     double d2[kNear];
@@ -79,9 +84,16 @@ double mean_distance_to_mesh(std::span<const Eigen::Vector3d> points, const Surf
         best = std::min(best, (q - p).squaredNorm());
       }
     }
-    sum += std::sqrt(best);
+    out.push_back(std::sqrt(best));
   }
-  return sum / points.size();
+  return out;
+}
+
+double mean_distance_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh) {
+  if (points.empty() || mesh.triangles.empty()) return HUGE_VAL;
+  double sum = 0;
+  for (double d : distances_to_mesh(points, mesh)) sum += d;
+  return sum / static_cast<double>(points.size());
 }
 
 double surface_chamfer_distance(const SurfaceMesh& a, const SurfaceMesh& b, int samples) {

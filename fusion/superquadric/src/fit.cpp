@@ -77,52 +77,79 @@ void check_points(std::span<const Eigen::Vector3d> points, const FitOptions& opt
   }
 }
 
-std::vector<Eigen::Vector3d> subsample(std::span<const Eigen::Vector3d> points, std::size_t count, std::uint32_t seed) {
+// Indices of a random subset of `count` of n items, in random order (all of them, in order, when
+// n <= count).
+std::vector<std::size_t> subsample_indices(std::size_t n, std::size_t count, std::uint32_t seed) {
   std::mt19937 rng(seed);
-  if (points.size() > 8 * count) {
+  if (n > 8 * count) {
     // A large part (a floor pan has 200,000 points): draw distinct indices (Floyd's algorithm)
-    // instead of copying and shuffling the whole cloud, then put them in random order.
+    // instead of shuffling the whole index range, then put them in random order.
     std::vector<std::size_t> picked;
     picked.reserve(count);
-    std::vector<bool> taken(points.size(), false);
-    for (std::size_t j = points.size() - count; j < points.size(); ++j) {
+    std::vector<bool> taken(n, false);
+    for (std::size_t j = n - count; j < n; ++j) {
       const std::size_t t = std::uniform_int_distribution<std::size_t>(0, j)(rng);
       const std::size_t k = taken[t] ? j : t;
       taken[k] = true;
       picked.push_back(k);
     }
     std::shuffle(picked.begin(), picked.end(), rng);
-    std::vector<Eigen::Vector3d> out;
-    out.reserve(count);
-    for (std::size_t k : picked) out.push_back(points[k]);
-    return out;
+    return picked;
   }
-  std::vector<Eigen::Vector3d> out(points.begin(), points.end());
-  if (out.size() <= count) return out;
+  std::vector<std::size_t> out(n);
+  std::iota(out.begin(), out.end(), std::size_t{0});
+  if (n <= count) return out;
   // Partial Fisher-Yates: the first `count` entries become a uniform random subset.
   for (std::size_t i = 0; i < count; ++i) {
-    std::uniform_int_distribution<std::size_t> pick(i, out.size() - 1);
+    std::uniform_int_distribution<std::size_t> pick(i, n - 1);
     std::swap(out[i], out[pick(rng)]);
   }
   out.resize(count);
   return out;
 }
 
-std::vector<Eigen::Vector3d> free_space_samples(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
-                                                double scale) {
-  // Points just in front of each measured point, on its line of sight, are known to be empty.
+std::vector<Eigen::Vector3d> gather(std::span<const Eigen::Vector3d> points, const std::vector<std::size_t>& index) {
   std::vector<Eigen::Vector3d> out;
-  out.reserve(points.size() * 3);
-  for (const auto& p : points) {
-    const Eigen::Vector3d ray = p - viewpoint;
+  out.reserve(index.size());
+  for (std::size_t k : index) out.push_back(points[k]);
+  return out;
+}
+
+// Free space: the line of sight from the sensor to a measured point crosses nothing, so points
+// on it in front of the point must lie outside the model. Samples at these fractions of the
+// part's size in front of the point (never closer to the sensor than 5 % of the range): near the
+// point they pin the seen side, further out they forbid a model that reaches towards the sensor
+// around the seen surface (a wrong basin that explains a one-sided view as well as the right one).
+constexpr double kFreeSpaceSteps[] = {0.02, 0.05, 0.1, 0.2, 0.4};
+// Lines of sight used in the refinement and in each screening (5 samples each).
+constexpr std::size_t kFreeSpaceRays = 80;
+constexpr std::size_t kScreeningRays = 32;
+
+// Free-space samples on the lines of sight of the first `rays` of `points` (a random prefix),
+// each tagged with its point's index so that the ray of an outlier loses its say with the point.
+void set_free_space(detail::Problem& problem, std::span<const Eigen::Vector3d> points, std::span<const Eigen::Vector3d> origins,
+                    std::size_t rays, double scale) {
+  problem.free_space.clear();
+  problem.free_space_source.clear();
+  for (std::size_t j = 0; j < std::min({rays, points.size(), origins.size()}); ++j) {
+    const Eigen::Vector3d ray = points[j] - origins[j];
     const double length = ray.norm();
-    if (length <= 0) continue;
-    for (double back : {0.01, 0.03, 0.1, 0.25}) {
-      const double step = std::min(back * scale, 0.9 * length);
-      out.push_back(p - ray / length * step);
+    if (!(length > 0)) continue;
+    for (double back : kFreeSpaceSteps) {
+      const double step = back * scale;
+      if (step > 0.95 * length) break;
+      problem.free_space.push_back(points[j] - ray / length * step);
+      problem.free_space_source.push_back(static_cast<int>(j));
     }
   }
-  return out;
+}
+
+// Keeps the free-space samples whose source point is among the first `points` (a prefix problem).
+void truncate_free_space(detail::Problem& problem, std::size_t points) {
+  std::size_t keep = 0;
+  while (keep < problem.free_space_source.size() && static_cast<std::size_t>(problem.free_space_source[keep]) < points) ++keep;
+  problem.free_space.resize(keep);
+  problem.free_space_source.resize(keep);
 }
 
 }  // namespace
@@ -153,6 +180,22 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
   const auto t0 = std::chrono::steady_clock::now();
   if (auto error = options.validate(); !error.empty()) throw FitError(error);
   check_points(points, options);
+  if (!options.sensor_origins.empty()) {
+    if (options.sensor_origins.size() != points.size()) {
+      throw FitError("superquadric fit: FitOptions.sensor_origins has " + std::to_string(options.sensor_origins.size()) +
+                     " entries for " + std::to_string(points.size()) + " points. Violated constraint: empty, or one per point");
+    }
+    for (std::size_t i = 0; i < options.sensor_origins.size(); ++i) {
+      if (!options.sensor_origins[i].allFinite()) {
+        throw FitError("superquadric fit: FitOptions.sensor_origins[" + std::to_string(i) +
+                       "] is not finite. Violated constraint: finite x y z");
+      }
+    }
+  }
+  const bool have_origins = !options.sensor_origins.empty() || options.viewpoint.has_value();
+  auto origin_of = [&](std::size_t original) {
+    return options.sensor_origins.empty() ? *options.viewpoint : options.sensor_origins[original];
+  };
 
   // With the outlier model on, fit the dense core of the cloud only, and let EM deal with what
   // remains: scattered outliers would otherwise size and orient every start, and those near
@@ -160,12 +203,28 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
   // itself on all points, fell short of the 40 % outlier benchmark in 6 % of trials, on the core
   // in 3 %; the whole fit went from 77 % to 89 % of 300 trials).
   std::vector<Eigen::Vector3d> core;
+  std::vector<std::size_t> core_index, init_index;  // init_points[k] is points[init_index[k]] (empty: the same)
   std::span<const Eigen::Vector3d> init_points = points;
   if (options.robust) {
-    const auto sample_for_density = subsample(points, 2 * static_cast<std::size_t>(options.max_points), options.seed + 7);
-    for (std::size_t i : detail::dense_points(sample_for_density, 8, kDenseFactor)) core.push_back(sample_for_density[i]);
-    if (core.size() >= free_parameter_count(options.deformation)) init_points = core;
+    const auto density_index = subsample_indices(points.size(), 2 * static_cast<std::size_t>(options.max_points), options.seed + 7);
+    const auto sample_for_density = gather(points, density_index);
+    for (std::size_t i : detail::dense_points(sample_for_density, 8, kDenseFactor)) {
+      core.push_back(sample_for_density[i]);
+      core_index.push_back(density_index[i]);
+    }
+    if (core.size() >= free_parameter_count(options.deformation)) {
+      init_points = core;
+      init_index = core_index;
+    }
   }
+  // The sensor origins of a subset of init_points, by index.
+  auto origins_of = [&](const std::vector<std::size_t>& index) {
+    std::vector<Eigen::Vector3d> out;
+    if (!have_origins) return out;
+    out.reserve(index.size());
+    for (std::size_t k : index) out.push_back(origin_of(init_index.empty() ? k : init_index[k]));
+    return out;
+  };
   const detail::PrincipalFrame frame = detail::principal_frame(init_points);
   const double spread = std::sqrt(frame.variances[2]);
   if (!(spread > 0)) throw FitError("superquadric fit: all " + std::to_string(points.size()) + " points are identical. Violated constraint: points span a surface");
@@ -182,7 +241,8 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
   problem.normal_scaled = options.normal_scaled && options.deformation == Deformation::kNone;
   problem.bounds.min_size = 1e-3 * scale;
   problem.bounds.max_size = 4 * scale;
-  const auto sample = subsample(init_points, options.max_points, options.seed);
+  const auto sample_index = subsample_indices(init_points.size(), static_cast<std::size_t>(options.max_points), options.seed);
+  const auto sample = gather(init_points, sample_index);
 
   detail::OutlierModel outliers;
   outliers.enabled = options.robust;
@@ -204,31 +264,40 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
 
   problem.points = sample;
   problem.weights.assign(problem.points.size(), 1.0);
-  if (options.viewpoint) {
-    problem.free_space = free_space_samples(subsample(sample, std::max<std::size_t>(16, sample.size() / 3), options.seed + 1),
-                                            *options.viewpoint, scale);
-  }
+  if (have_origins) set_free_space(problem, sample, origins_of(sample_index), kFreeSpaceRays, scale);
   // Compares solutions on the same footing whatever their EM state: the mean of the smallest
   // 75 % of squared residuals, on a 256-point prefix of the (random) sample in use: enough to rank
   // candidates, and scoring is a good share of the fit's time. (Tried: a truncated quadratic with
   // a noise-derived threshold, and the smallest 50 %: no better on the benchmark.)
+  // With lines of sight, a model's intrusion into the free space counts too (the squared depths of
+  // the samples inside it, per scored point): a model that reaches towards the sensor around the
+  // seen surface explains the points as well as the right one, and only this tells them apart.
   detail::Problem scoring = problem;
   scoring.points.resize(std::min<std::size_t>(scoring.points.size(), 256));
-  scoring.free_space.clear();
-  std::vector<double> score_buffer;
+  truncate_free_space(scoring, scoring.points.size());
+  std::vector<double> score_buffer, free_buffer;
+  auto free_space_penalty = [&](const Parameters& p, std::size_t per) {
+    if (scoring.free_space.empty()) return 0.0;
+    detail::free_space_residuals(scoring, p, free_buffer);
+    double sum = 0;
+    for (double v : free_buffer) sum += v * v;
+    return sum / static_cast<double>(std::max<std::size_t>(1, per));
+  };
   auto score = [&](const Parameters& p) {
     detail::radial_residuals(scoring, p, score_buffer);
     for (auto& v : score_buffer) v = v * v;
     const std::size_t kept = std::max<std::size_t>(1, score_buffer.size() * 3 / 4);
     std::nth_element(score_buffer.begin(), score_buffer.begin() + (kept - 1), score_buffer.end());
-    return std::accumulate(score_buffer.begin(), score_buffer.begin() + kept, 0.0) / static_cast<double>(kept);
+    return std::accumulate(score_buffer.begin(), score_buffer.begin() + kept, 0.0) / static_cast<double>(kept) +
+           free_space_penalty(p, kept);
   };
 
   auto untrimmed_score = [&](const Parameters& p) {
     detail::radial_residuals(scoring, p, score_buffer);
     double sum = 0;
     for (double v : score_buffer) sum += v * v;
-    return sum / static_cast<double>(std::max<std::size_t>(1, score_buffer.size()));
+    const std::size_t n = std::max<std::size_t>(1, score_buffer.size());
+    return sum / static_cast<double>(n) + free_space_penalty(p, n);
   };
 
   // Screening: a few iterations on a small subsample, in two parts so that a candidate can be
@@ -241,9 +310,9 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
   const int first_look = deformed ? screen_iterations : std::min(3, screen_iterations);
   detail::Problem small = problem;
   {
-    const auto start_sample = subsample(init_points, options.start_points, options.seed + 3);
-    small.points.assign(start_sample.begin(), start_sample.end());
-    small.free_space.clear();
+    const auto start_index = subsample_indices(init_points.size(), static_cast<std::size_t>(options.start_points), options.seed + 3);
+    small.points = gather(init_points, start_index);
+    if (have_origins) set_free_space(small, small.points, origins_of(start_index), kScreeningRays, scale);
   }
   struct Screened {
     Parameters parameters;
@@ -344,7 +413,7 @@ FitResult fit_superquadric(std::span<const Eigen::Vector3d> points, const FitOpt
   const bool two_stage = deformed && problem.points.size() > coarse_points + coarse_points / 2;
   if (two_stage) {
     coarse.points.resize(coarse_points);
-    coarse.free_space.resize(std::min(coarse.free_space.size(), coarse.free_space.size() * coarse_points / problem.points.size() + 4));
+    truncate_free_space(coarse, coarse_points);
   }
   const int polish_iterations = two_stage ? std::min(kPolishIterations, options.max_iterations / 4) : 0;
   auto refine = [&](const Parameters& start, detail::OutlierModel& om, int index) {

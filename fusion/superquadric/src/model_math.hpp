@@ -114,10 +114,27 @@ T radial_residual(const Vec3<T>& c, const T& log_f, const T& e1) {
 /// with s_i the shares of the three terms in F (they sum to 1). Why: under noise the plain radial
 /// cost prefers models whose rays meet the surface square on (rounder, shorter where unseen),
 /// because its expected square grows as sigma^2 / cos^2; this residual does not.
-// The cosine is floored here: far from a thin or pointed model the tangent plane can pass close
-// to a point that is far from the surface, and a residual that vanishes there lets a degenerate
-// model (a plate seen edge-on) explain anything.
-inline constexpr double kMinNormalCosine = 0.25;
+// Outside the model the residual is the larger of two lower bounds of the Euclidean distance:
+// the tangent-plane distance (the model is convex for e1, e2 <= 2, so that plane supports it) and
+// the distance to the model's box [-a1, a1] x [-a2, a2] x [-a3, a3] (it contains the model). Far
+// from a thin or pointed model the tangent plane can pass close to a point that is far from the
+// surface (a plate seen edge-on would explain anything); the box distance is right there. Until
+// 2026-12 the cosine was floored at 0.25 instead, which made the residual of a thin sheet's own
+// points, whose rays from the centre meet it at a few degrees, 0.25 x their radial distance: tens
+// of times their distance, so that sheets were fitted as thick boxes (from the truth, 0 of 30
+// scanner-view sheets kept their thickness). The floor that remains only keeps the division safe.
+inline constexpr double kMinNormalCosine = 0.01;
+
+/// Distance from a canonical point to the box [-a1, a1] x [-a2, a2] x [-a3, a3] (0 inside).
+template <class T>
+T box_distance(const Vec3<T>& c, const T& a1, const T& a2, const T& a3) {
+  using std::abs;
+  using std::sqrt;
+  auto excess = [](const T& x, const T& a) { return value(abs(x)) > value(a) ? T(abs(x) - a) : T(0.0); };
+  const T ex = excess(c.x, a1), ey = excess(c.y, a2), ez = excess(c.z, a3);
+  const T sq = ex * ex + ey * ey + ez * ez;
+  return value(sq) > 0 ? T(sqrt(sq)) : T(0.0);
+}
 
 template <class T>
 T normal_scaled_radial_residual(const Vec3<T>& c, const T& a1, const T& a2, const T& a3, const T& e1, const T& e2) {
@@ -146,8 +163,12 @@ T normal_scaled_radial_residual(const Vec3<T>& c, const T& a1, const T& a2, cons
   const T g = sqrt(gx * gx + gy * gy + gz * gz + 1e-300);
   const T r0 = sqrt(c.x * c.x + c.y * c.y + c.z * c.z + 1e-300);
   const T n = 1.0 - exp(-0.5 * e1 * log_f);
-  if (value(r0) * value(g) * kMinNormalCosine > 1) return kMinNormalCosine * r0 * n;
-  return n / g;
+  const T d = value(r0) * value(g) * kMinNormalCosine > 1 ? T(kMinNormalCosine * r0 * n) : T(n / g);
+  if (value(n) > 0) {
+    const T box = box_distance(c, a1, a2, a3);
+    if (value(box) > value(d)) return box;
+  }
+  return d;
 }
 
 /// The same for plain doubles with fewer transcendental calls (the hot path of every cost
@@ -166,7 +187,8 @@ inline double normal_scaled_radial_residual(const Vec3<double>& c, const double&
   const double g = std::sqrt(gx * gx + gy * gy + gz * gz + 1e-300);
   const double r0 = std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z + 1e-300);
   const double n = 1 - std::exp(-0.5 * e1 * log_f);
-  return r0 * g * kMinNormalCosine > 1 ? kMinNormalCosine * r0 * n : n / g;
+  const double d = r0 * g * kMinNormalCosine > 1 ? kMinNormalCosine * r0 * n : n / g;
+  return n > 0 ? std::max(d, box_distance(c, a1, a2, a3)) : d;
 }
 
 /// Solina's residual (eq. 5): sqrt(a1 a2 a3) (F^e1 - 1).

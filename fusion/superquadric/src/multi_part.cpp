@@ -20,8 +20,16 @@ MultiPartResult fit_parts(std::span<const Eigen::Vector3d> points, std::span<con
   if (options.threads < 0) {
     throw FitError("MultiPartOptions.threads = " + std::to_string(options.threads) + ". Violated constraint: threads >= 0");
   }
-  std::map<int, std::vector<Eigen::Vector3d>> groups;
-  for (std::size_t i = 0; i < points.size(); ++i) groups[labels[i]].push_back(points[i]);
+  const auto& origins = options.fit.sensor_origins;
+  if (!origins.empty() && origins.size() != points.size()) {
+    throw FitError("fit_parts: MultiPartOptions.fit.sensor_origins has " + std::to_string(origins.size()) + " entries for " +
+                   std::to_string(points.size()) + " points. Violated constraint: empty, or one per point of the whole set");
+  }
+  std::map<int, std::vector<Eigen::Vector3d>> groups, group_origins;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    groups[labels[i]].push_back(points[i]);
+    if (!origins.empty()) group_origins[labels[i]].push_back(origins[i]);
+  }
 
   MultiPartResult result;
   std::vector<std::pair<int, const std::vector<Eigen::Vector3d>*>> work;
@@ -40,7 +48,9 @@ MultiPartResult fit_parts(std::span<const Eigen::Vector3d> points, std::span<con
   auto worker = [&] {
     for (std::size_t i = next++; i < work.size(); i = next++) {
       try {
-        fits[i] = fit_superquadric(*work[i].second, options.fit);
+        FitOptions part_options = options.fit;
+        if (!origins.empty()) part_options.sensor_origins = group_origins.at(work[i].first);
+        fits[i] = fit_superquadric(*work[i].second, part_options);
       } catch (const FitError& e) {
         errors[i] = e.what();  // e.g. a label whose points are all collinear
       }

@@ -207,6 +207,22 @@ double deformed_row(const Parameters& p, const Eigen::Matrix3d& r0, const Deform
   return r;
 }
 
+// Distance from the canonical point c to the model's box and, with g, its row (sizes and pose).
+double box_row(const Parameters& p, const Eigen::Matrix3d& r0, const Eigen::Vector3d& c, double* g) {
+  Eigen::Vector3d e;
+  for (int i = 0; i < 3; ++i) e[i] = std::max(std::abs(c[i]) - p.size[i], 0.0);
+  const double d = e.norm();
+  if (!g || d <= 0) return d;
+  Eigen::Vector3d drc;
+  for (int i = 0; i < 3; ++i) {
+    drc[i] = (c[i] < 0 ? -e[i] : e[i]) / d;
+    g[kLocalA1 + i] = -e[i] / d;
+  }
+  g[kLocalE1] = g[kLocalE2] = 0;
+  pose_gradient(r0, c, drc, g);
+  return d;
+}
+
 // The normal-scaled radial residual d = N / G of model_math.hpp (N = 1 - F^(-e1/2),
 // G = |(S_i / c_i)|), hand-derived for an undeformed model: derivatives are first taken along
 // the five primitive inputs (the three log ratios l_i, e1, e2), then chained to c, a, w, t.
@@ -235,14 +251,18 @@ double analytic_row_normal(const Parameters& p, const Eigen::Matrix3d& r0, const
     G2 += gi[i] * gi[i];
   }
   const double G = std::sqrt(G2);
-  if (std::sqrt(c.squaredNorm() + 1e-300) * G * kMinNormalCosine > 1) {
-    // Cosine floor (model_math.hpp): the plain radial row, scaled.
-    const double r = analytic_row(p, r0, point, Cost::kRadial, g);
-    for (int k = 0; k <= kLocalTz; ++k) g[k] *= kMinNormalCosine;
-    return kMinNormalCosine * r;
-  }
   const double E = std::exp(-0.5 * e1 * L);
   const double N = 1 - E;
+  // Outside, the box distance where it is the larger bound (model_math.hpp).
+  const double box = N > 0 ? box_row(p, r0, c, nullptr) : 0;
+  if (std::sqrt(c.squaredNorm() + 1e-300) * G * kMinNormalCosine > 1) {
+    // Cosine floor (model_math.hpp): the plain radial row, scaled.
+    const double r = kMinNormalCosine * analytic_row(p, r0, point, Cost::kRadial, g);
+    if (N > 0 && box > r) return box_row(p, r0, c, g);
+    for (int k = 0; k <= kLocalTz; ++k) g[k] *= kMinNormalCosine;
+    return r;
+  }
+  if (N > 0 && box > N / G) return box_row(p, r0, c, g);
   const double d = N / G;
   // dd along each primitive input k = l0, l1, l2, e1, e2: first the differentials of B, C and
   // sx (each direction touches only a few), then the common chain through L, sa, G and N.
@@ -299,11 +319,11 @@ double evaluate_cost(const Problem& problem, const Parameters& p) {
     cost += problem.weights[i] * r * r;
   }
   double free = 0;
-  for (const auto& q : problem.free_space) {
-    const double r = free_space_residual(m, local_to_canonical(m, r0, q), problem.cost);
-    free += r * r;
+  for (std::size_t i = 0; i < problem.free_space.size(); ++i) {
+    const double r = free_space_residual(m, local_to_canonical(m, r0, problem.free_space[i]), problem.cost);
+    free += problem.free_space_scale(i) * r * r;
   }
-  return cost + problem.free_space_weight * free;
+  return cost + free;
 }
 
 void linearize(const Problem& problem, const Parameters& p, Linearization& out) {
@@ -370,7 +390,7 @@ void residual_scales(const Problem& problem, Eigen::VectorXd& s) {
   const int n = static_cast<int>(problem.points.size());
   s.resize(problem.residual_count());
   for (int i = 0; i < n; ++i) s[i] = std::sqrt(problem.weights[i]);
-  s.tail(problem.free_space.size()).setConstant(std::sqrt(problem.free_space_weight));
+  for (std::size_t i = 0; i < problem.free_space.size(); ++i) s[n + static_cast<int>(i)] = std::sqrt(problem.free_space_scale(i));
 }
 
 }  // namespace
@@ -379,7 +399,11 @@ double weighted_cost(const Problem& problem, const Linearization& lin) {
   const int n = static_cast<int>(problem.points.size());
   double cost = 0;
   for (int i = 0; i < n; ++i) cost += problem.weights[i] * lin.residuals[i] * lin.residuals[i];
-  return cost + problem.free_space_weight * lin.residuals.tail(problem.free_space.size()).squaredNorm();
+  for (std::size_t i = 0; i < problem.free_space.size(); ++i) {
+    const double r = lin.residuals[n + static_cast<int>(i)];
+    cost += problem.free_space_scale(i) * r * r;
+  }
+  return cost;
 }
 
 double normal_equations(const Problem& problem, const Linearization& lin, NormalMatrix& jtj, NormalVector& jtr) {
@@ -418,6 +442,15 @@ void radial_residuals(const Problem& problem, const Parameters& p, std::vector<d
   out.resize(problem.points.size());
   for (std::size_t i = 0; i < problem.points.size(); ++i)
     out[i] = residual_of(m, local_to_canonical(m, r0, problem.points[i]), Cost::kRadial);
+}
+
+void free_space_residuals(const Problem& problem, const Parameters& p, std::vector<double>& out) {
+  LocalModel<double> m = constant_model<double>(p);
+  set_flags(m, problem, p);
+  const Eigen::Matrix3d r0 = p.rotation_matrix();
+  out.resize(problem.free_space.size());
+  for (std::size_t i = 0; i < problem.free_space.size(); ++i)
+    out[i] = free_space_residual(m, local_to_canonical(m, r0, problem.free_space[i]), problem.cost);
 }
 
 void clamp_to_bounds(const Problem& problem, Parameters& p) {

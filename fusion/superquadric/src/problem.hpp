@@ -21,6 +21,9 @@ struct Problem {
   std::vector<Eigen::Vector3d> points;
   std::vector<double> weights;              // per point, EM responsibilities (1 without the outlier model)
   std::vector<Eigen::Vector3d> free_space;  // must be outside the model
+  // Per free-space sample, the point whose line of sight it lies on (its EM weight scales the
+  // sample: the ray to an outlier says nothing), or -1 (weight 1); empty: all -1.
+  std::vector<int> free_space_source;
   double free_space_weight = 1;
   Cost cost = Cost::kRadial;
   Deformation deformation = Deformation::kNone;
@@ -28,6 +31,12 @@ struct Problem {
   Bounds bounds;
 
   std::vector<int> active() const;  // free local coordinates, ascending
+  /// The weight of free-space sample i: free_space_weight times its source point's weight.
+  double free_space_scale(std::size_t i) const {
+    const int source = i < free_space_source.size() ? free_space_source[i] : -1;
+    return source >= 0 && static_cast<std::size_t>(source) < weights.size() ? free_space_weight * weights[source]
+                                                                             : free_space_weight;
+  }
   int residual_count() const { return static_cast<int>(points.size() + free_space.size()); }
 };
 
@@ -55,6 +64,8 @@ double normal_equations(const Problem& problem, const Linearization& lin, Normal
 void evaluate_jacobian(const Problem& problem, const Parameters& params, Eigen::VectorXd& r, Eigen::MatrixXd& j);
 /// Signed radial residuals of the problem's points (EM statistics).
 void radial_residuals(const Problem& problem, const Parameters& params, std::vector<double>& out);
+/// Residuals of the free-space samples: their (negative) depth inside the model, 0 outside.
+void free_space_residuals(const Problem& problem, const Parameters& params, std::vector<double>& out);
 
 /// Mean, median, p95, rms and max of |d| (residual_statistics from residuals already computed).
 ResidualStatistics statistics_of_residuals(std::vector<double> d);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -24,6 +25,10 @@ double mean_nearest_distance(std::span<const Eigen::Vector3d> from, std::span<co
 }  // namespace sfc::superquadric
 
 namespace sfc::superquadric {
+
+/// The exact distance of each of `points` to the nearest triangle of `mesh` (e.g. a median of
+/// a fitted surface's samples to the true surface).
+std::vector<double> distances_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh);
 
 /// mean over `points` of the exact distance to the nearest triangle of `mesh`.
 double mean_distance_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh);

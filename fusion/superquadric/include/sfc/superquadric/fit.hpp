@@ -64,6 +64,13 @@ struct FitOptions {
   /// Not applied with tapering or bending free (the canonical frame's angles are not the world's).
   bool normal_scaled = true;
   std::optional<Eigen::Vector3d> viewpoint;   ///< sensor position: use free space along its rays
+  /// Where each point was measured from (empty, or one per point; with fit_parts one per point of
+  /// the whole set): for a sheet-of-light scanner, the laser's position for the profile that saw
+  /// the point. The line of sight from there to the point is free space, which the model must not
+  /// claim: it fixes the side a one-sided view faces, and rules out models that reach towards
+  /// the sensor around the seen surface. Set it for parts scanned from one side (a vehicle's
+  /// underside); it overrides `viewpoint`. Not owned: it must outlive the call.
+  std::span<const Eigen::Vector3d> sensor_origins;
   int max_iterations = 60;                    ///< refinement iterations after the starts
   int start_iterations = 8;                   ///< iterations per initial guess
   double error_threshold = 0;                 ///< stop once the RMS radial residual is below this
