@@ -58,7 +58,12 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
 }  // namespace
 
 std::vector<double> distances_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh) {
-  if (mesh.triangles.empty()) return {};
+  std::vector<double> out;
+  if (mesh.triangles.empty()) {
+    out.assign(points.size(), HUGE_VAL);
+    return out;
+  }
+  out.reserve(points.size());
   // Candidate triangles: those around the nearest few vertices (exact for a fine, even mesh).
   std::vector<std::vector<int>> around(mesh.vertices.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
@@ -67,8 +72,6 @@ std::vector<double> distances_to_mesh(std::span<const Eigen::Vector3d> points, c
   PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   constexpr int kNear = 6;
-  std::vector<double> out;
-  out.reserve(points.size());
   for (const auto& p : points) {
     unsigned idx[kNear];
     double d2[kNear];
@@ -90,7 +93,7 @@ double mean_distance_to_mesh(std::span<const Eigen::Vector3d> points, const Surf
   if (points.empty() || mesh.triangles.empty()) return HUGE_VAL;
   double sum = 0;
   for (double d : distances_to_mesh(points, mesh)) sum += d;
-  return sum / points.size();
+  return sum / static_cast<double>(points.size());
 }
 
 double surface_chamfer_distance(const SurfaceMesh& a, const SurfaceMesh& b, int samples) {
