@@ -26,16 +26,13 @@ double mean_nearest_distance(std::span<const Eigen::Vector3d> from, std::span<co
 
 namespace sfc::superquadric {
 
-/// The exact distance of each of `points` to the nearest triangle of `mesh` (e.g. a median of
-/// a fitted surface's samples to the true surface).
+/// The exact distance of each of `points` to the nearest triangle of `mesh`, in order (e.g. a
+/// median of a fitted surface's samples to the true surface); +inf for every point when `mesh`
+/// has no triangles.
 std::vector<double> distances_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh);
 
 /// mean over `points` of the exact distance to the nearest triangle of `mesh`.
 double mean_distance_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh);
-
-/// The same distance for every point, in order (for medians and quantiles); empty when `mesh`
-/// has no triangles.
-std::vector<double> distances_to_mesh(std::span<const Eigen::Vector3d> points, const SurfaceMesh& mesh);
 
 /// Symmetric surface Chamfer distance between two meshes: area-uniform samples of each against the
 /// other's triangles (free of the sampling floor a point-to-point Chamfer has).
