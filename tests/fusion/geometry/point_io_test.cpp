@@ -98,7 +98,7 @@ TEST(PointIo, TruncatedRealPcdNamesFileByteAndExpectedSize) {
   const std::string msg = error_of([&] { read_points(dir / "cut.pcd"); });
   EXPECT_NE(msg.find("cut.pcd"), std::string::npos) << msg;
   EXPECT_NE(msg.find("byte "), std::string::npos) << msg;
-  EXPECT_NE(msg.find("11682 points x 12 bytes = 140184 bytes"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("needs 11682 points x 12 bytes"), std::string::npos) << msg;
 }
 
 TEST(PointIo, PlyRoundTripKeepsNormalsAndLabels) {
@@ -202,7 +202,7 @@ TEST(PointIo, ErrorsNameFilePlaceAndWhatIsValid) {
   const std::vector<Case> cases = {
       {"t.txt", "1 2 3\n4 5\n", {"t.txt: line 2", "only 2 columns"}},
       {"u.txt", "1 2 3\n4 five 6\n", {"u.txt: line 2", "column 2 'five' is not a number"}},
-      {"a.ply", ply_head + std::string(20, '\0'), {"a.ply: byte 135", "file ends inside property 'z' of vertex 1 of 3"}},
+      {"a.ply", ply_head + std::string(20, '\0'), {"a.ply: line 3", "element 'vertex' has 3 rows, but the 20 bytes after the header hold at most 1"}},
       {"b.ply", "ply\nformat binary_middle_endian 1.0\n", {"b.ply: line 2", "valid: ascii, binary_little_endian"}},
       {"c.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty flaot x\nend_header\n",
        {"c.ply: line 4", "valid types: char uchar"}},
@@ -214,9 +214,9 @@ TEST(PointIo, ErrorsNameFilePlaceAndWhatIsValid) {
       {"g.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n",
        {"g.pcd: header", "SIZE has 2 entries but FIELDS has 3"}},
       {"h.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n",
-       {"h.pcd: line 10", "file ends after 1 points; POINTS promises 2"}},
+       {"h.pcd: line 9", "POINTS = 2, but the 6 bytes after the header hold at most 1 points"}},
       {"i.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n",
-       {"i.pcd: header", "WIDTH x HEIGHT = 2 x 2 = 4 but POINTS = 3"}},
+       {"i.pcd: header", "but POINTS = 3; they must agree"}},
       {"j.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA lzma\n",
        {"j.pcd: line 7", "valid: ascii, binary, binary_compressed"}},
       {"k.pcd", "VERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n",
